@@ -28,7 +28,9 @@ class InvalidArgument : public std::invalid_argument {
   Error error_;
 };
 
-inline std::string to_message(const Error& e) { return InvalidArgument::to_message(e); }
+inline std::string to_message(const Error& e) {
+  return InvalidArgument::to_message(e);
+}
 
 template <class T>
 const T& value_or_throw(const Result<T>& r) {

@@ -17,7 +17,7 @@ struct Error {
 template <class T>
 class Result {
  public:
-  Result(const T& value) : value_(value), ok_(true) {}  // NOLINT: implicit by design
+  Result(const T& value) : value_(value), ok_(true) {}       // NOLINT: implicit by design
   Result(const Error& error) : error_(error), ok_(false) {}  // NOLINT
 
   bool ok() const noexcept { return ok_; }

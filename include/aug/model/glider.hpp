@@ -1,0 +1,161 @@
+#pragma once
+// The longitudinal glider plant with a moving mass under acceleration input (docs/model.md).
+// Stateless: every function is a const function of (t, x, u); the parameters are its only data.
+
+#include <cmath>
+
+#include "aug/model/parameters.hpp"
+#include "aug/model/state.hpp"
+
+namespace aug {
+
+/// omega2_dot = f1(x) - g1(x) w1: the pitch channel in the paper's controller form (Eq. 29).
+template <class Scalar>
+struct PitchSplit {
+  Scalar f1;
+  Scalar g1;
+};
+
+/// Accelerations of the three coupled degrees of freedom.
+template <class Scalar>
+struct Accelerations {
+  Scalar omega2_dot;
+  Scalar v1_dot;
+  Scalar v3_dot;
+};
+
+/// Generalised forces of the equations of motion before the inertia coupling (docs/model.md).
+template <class Scalar>
+struct BodyForces {
+  Scalar X1;  ///< body-x force without the mass-acceleration term [N]
+  Scalar X3;  ///< body-z force [N]
+  Scalar Y;   ///< pitch moment [N m]
+};
+
+template <class Scalar>
+class GliderModel {
+ public:
+  using State = GliderState<Scalar>;
+  using Input = GliderInput<Scalar>;
+  using Parameters = GliderParameters<Scalar>;
+
+  /// Build from validated parameters (validate() first: this constructor does not check).
+  explicit GliderModel(const Parameters& p = Parameters{}) noexcept : p_(p) {}
+
+  /// Validating factory: refuses parameters that fail Parameters::validate().
+  static Result<GliderModel> create(const Parameters& p) noexcept {
+    const Status s = p.validate();
+    if (!s.ok()) return s.error();
+    return GliderModel(p);
+  }
+
+  const Parameters& parameters() const noexcept { return p_; }
+  /// Replace the hydrodynamic coefficients (parameter events of a simulation).
+  void set_hydrodynamics(const Hydrodynamics<Scalar>& h) noexcept { p_.hydro = h; }
+
+  // --- derived outputs ---------------------------------------------------------------------------
+  /// Net buoyancy, heavy positive: m_em = m_h + m_p + m_b - m_df [kg].
+  Scalar m_em(const State& x) const noexcept { return p_.m_h + p_.m_p + x[state::m_b] - p_.m_df; }
+  static Scalar alpha(const State& x) noexcept { return std::atan2(x[state::v3], x[state::v1]); }
+  static Scalar xi(const State& x) noexcept { return x[state::theta] - alpha(x); }
+  static Scalar speed(const State& x) noexcept { return std::hypot(x[state::v1], x[state::v3]); }
+  /// Hull + ballast + added mass along body x and z (without the moving mass).
+  Scalar m1(const State& x) const noexcept { return p_.m_h + x[state::m_b] + p_.m_f1; }
+  Scalar m3(const State& x) const noexcept { return p_.m_h + x[state::m_b] + p_.m_f3; }
+
+  /// X1, X3, Y of docs/model.md: gravity, hydrodynamics and the Coriolis-like terms.
+  BodyForces<Scalar> body_forces(const State& x) const noexcept {
+    using std::cos;
+    using std::sin;
+    const Scalar theta = x[state::theta], omega2 = x[state::omega2];
+    const Scalar v1 = x[state::v1], v3 = x[state::v3];
+    const Scalar r_p1 = x[state::r_p1], r_p1_dot = x[state::r_p1_dot];
+    const Scalar m_p = p_.m_p, r_p3 = p_.r_p3, g = p_.g;
+    const Scalar mass1 = m1(x), mass3 = m3(x), m_em0 = m_em(x);
+    const auto& h = p_.hydro;
+
+    const Scalar V2 = v1 * v1 + v3 * v3;
+    const Scalar a = alpha(x);
+    const Scalar L = (h.K_L0 + h.K_L * a) * V2;
+    const Scalar D = (h.K_D0 + h.K_D * a * a) * V2;
+    const Scalar M_DL2 =
+        (h.K_M0 + h.K_M * a) * V2 + h.K_q1 * omega2 + h.K_q2 * omega2 * std::abs(omega2);
+
+    // Moving-mass momentum (the paper's Eq. 16 misses r_p1_dot and the r_p3 omega2 term).
+    const Scalar P_p1 = m_p * (v1 + r_p1_dot + r_p3 * omega2);
+    const Scalar P_p3 = m_p * (v3 - r_p1 * omega2);
+    const Scalar sa = sin(a), ca = cos(a), st = sin(theta), ct = cos(theta);
+
+    BodyForces<Scalar> f;
+    f.X1 = -mass3 * v3 * omega2 - P_p3 * omega2 - m_em0 * g * st + L * sa - D * ca;
+    f.X3 = mass1 * v1 * omega2 + P_p1 * omega2 + m_em0 * g * ct - L * ca - D * sa;
+    f.Y = (mass3 - mass1) * v1 * v3 - (r_p1 * P_p1 + r_p3 * P_p3) * omega2 -
+          m_p * g * (r_p1 * ct + r_p3 * st) + M_DL2;
+    return f;
+  }
+
+  /// Closed-form solution of the 3x3 inertia system for a moving-mass acceleration w1.
+  Accelerations<Scalar> accelerations(const State& x, Scalar w1) const noexcept {
+    const BodyForces<Scalar> f = body_forces(x);
+    const Scalar omega2 = x[state::omega2];
+    const Scalar r1 = x[state::r_p1], r1_dot = x[state::r_p1_dot];
+    const Scalar mp = p_.m_p, r3 = p_.r_p3, J2 = p_.J2;
+    const Scalar mass1 = m1(x), mass3 = m3(x);
+    const Scalar M1 = mp + mass1, M3 = mp + mass3;  // total translational inertia per axis
+    const Scalar c = r1_dot * omega2;
+
+    const Scalar a = determinant(x);
+    Accelerations<Scalar> acc;
+    acc.omega2_dot = (M1 * M3 * f.Y - mp * mass3 * M1 * r1 * c - mp * M3 * r3 * f.X1 +
+                      mp * M1 * r1 * f.X3 - mp * mass1 * M3 * r3 * w1) /
+                     a;
+    acc.v1_dot = (-mp * M3 * r3 * f.Y + mp * mp * mass3 * r1 * r3 * c +
+                  (J2 * M3 + mp * mass3 * r1 * r1 + mp * M3 * r3 * r3) * f.X1 -
+                  mp * mp * r1 * r3 * f.X3 - mp * (J2 * M3 + mp * mass3 * r1 * r1) * w1) /
+                 a;
+    acc.v3_dot =
+        (mp * M1 * r1 * f.Y + mp * (J2 * M1 + mp * mass1 * r3 * r3) * c - mp * mp * r1 * r3 * f.X1 +
+         (J2 * M1 + mp * M1 * r1 * r1 + mp * mass1 * r3 * r3) * f.X3 -
+         mp * mp * mass1 * r1 * r3 * w1) /
+        a;
+    return acc;
+  }
+
+  /// Determinant a of the inertia matrix (the paper's Eq. 12 lacks the square on r_p3); > 0.
+  Scalar determinant(const State& x) const noexcept {
+    const Scalar mp = p_.m_p, r1 = x[state::r_p1], r3 = p_.r_p3;
+    const Scalar mass1 = m1(x), mass3 = m3(x);
+    return p_.J2 * (mp + mass1) * (mp + mass3) + mp * mass3 * (mp + mass1) * r1 * r1 +
+           mp * mass1 * (mp + mass3) * r3 * r3;
+  }
+
+  /// omega2_dot = f1 - g1 w1. g1 = m_p m1 (m_p + m3) r_p3 / a > 0 for r_p3 > 0.
+  PitchSplit<Scalar> pitch_split(const State& x) const noexcept {
+    const Scalar g1 = p_.m_p * m1(x) * (p_.m_p + m3(x)) * p_.r_p3 / determinant(x);
+    return {accelerations(x, Scalar(0)).omega2_dot, g1};
+  }
+
+  /// dx/dt for input u = [w1, u_b]; allocation-free.
+  State derivative(Scalar /*t*/, const State& x, const Input& u) const noexcept {
+    using std::cos;
+    using std::sin;
+    const Accelerations<Scalar> acc = accelerations(x, u[input::w1]);
+    const Scalar theta = x[state::theta], v1 = x[state::v1], v3 = x[state::v3];
+    State dx;
+    dx[state::theta] = x[state::omega2];
+    dx[state::omega2] = acc.omega2_dot;
+    dx[state::v1] = acc.v1_dot;
+    dx[state::v3] = acc.v3_dot;
+    dx[state::r_p1] = x[state::r_p1_dot];
+    dx[state::r_p1_dot] = u[input::w1];
+    dx[state::m_b] = u[input::u_b];
+    dx[state::x] = v1 * cos(theta) + v3 * sin(theta);
+    dx[state::z] = -v1 * sin(theta) + v3 * cos(theta);
+    return dx;
+  }
+
+ private:
+  Parameters p_;
+};
+
+}  // namespace aug

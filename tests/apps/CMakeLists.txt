@@ -1,0 +1,38 @@
+# End-to-end tests of the command-line tools: exit codes and output.
+if(NOT TARGET aug_trim)
+  return()
+endif()
+
+# aug_add_cli_test(<name> EXIT <rc> [STDOUT regex] [STDERR regex] COMMAND <args...>)
+function(aug_add_cli_test name)
+  cmake_parse_arguments(ARG "" "EXIT;STDOUT;STDERR" "COMMAND" ${ARGN})
+  set(defs -DEXPECT_RC=${ARG_EXIT})
+  if(DEFINED ARG_STDOUT)
+    list(APPEND defs "-DEXPECT_STDOUT=${ARG_STDOUT}")
+  endif()
+  if(DEFINED ARG_STDERR)
+    list(APPEND defs "-DEXPECT_STDERR=${ARG_STDERR}")
+  endif()
+  string(REPLACE ";" "\\;" cmd "${ARG_COMMAND}")
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs} -P
+                                ${PROJECT_SOURCE_DIR}/cmake/RunExpect.cmake)
+endfunction()
+
+set(num "-?[0-9.]+(e-?[0-9]+)?")
+aug_add_cli_test(apps_trim_dive EXIT 0
+  STDOUT "^\\{\"theta\": -0\\.4010304[0-9]*, \"alpha\": 0\\.0353019[0-9]*, \"xi\": ${num}, \"m_em\": 0\\.0473491[0-9]*, \"m_b\": 1\\.0473491[0-9]*, \"r_p1\": 0\\.0198302[0-9]*, \"v1\": ${num}, \"v3\": ${num}\\}\n$"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle -25 --speed 0.3)
+aug_add_cli_test(apps_trim_climb EXIT 0 STDOUT "\"m_b\": 0\\.9526508"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle 25)
+aug_add_cli_test(apps_trim_too_shallow EXIT 1 STDERR "too shallow.*shallowest feasible glide angle is -6\\.31"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle -5)
+aug_add_cli_test(apps_trim_nan EXIT 1 STDERR "glide-angle nan.*finite"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle nan)
+aug_add_cli_test(apps_trim_bad_speed EXIT 1 STDERR "--speed 0 m/s refused"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle 25 --speed 0)
+aug_add_cli_test(apps_trim_not_a_number EXIT 2 STDERR "glide-angle"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle abc)
+aug_add_cli_test(apps_trim_missing_option EXIT 2 STDERR "required"
+  COMMAND $<TARGET_FILE:aug_trim>)
+aug_add_cli_test(apps_trim_help EXIT 0 STDOUT "--glide-angle.*--speed"
+  COMMAND $<TARGET_FILE:aug_trim> --help)

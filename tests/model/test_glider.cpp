@@ -1,0 +1,154 @@
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "aug/model/glider.hpp"
+#include "aug/model/trim.hpp"
+#include "random_states.hpp"
+
+using aug::GliderModel;
+using aug::GliderState;
+namespace st = aug::state;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// The 3x3 inertia system of docs/model.md, solved numerically.
+Eigen::Vector3d solve_inertia_system(const GliderModel<double>& m, const GliderState<double>& x,
+                                     double w1) {
+  const auto& p = m.parameters();
+  const auto f = m.body_forces(x);
+  const double mp = p.m_p, r1 = x[st::r_p1], r3 = p.r_p3, om = x[st::omega2];
+  const double r1d = x[st::r_p1_dot];
+  Eigen::Matrix3d M;
+  M << p.J2 + mp * (r1 * r1 + r3 * r3), mp * r3, -mp * r1,  //
+      mp * r3, m.m1(x) + mp, 0,                             //
+      -mp * r1, 0, m.m3(x) + mp;
+  const Eigen::Vector3d rhs(f.Y - mp * r3 * w1 - mp * r1 * r1d * om, f.X1 - mp * w1,
+                            f.X3 + mp * r1d * om);
+  return M.ldlt().solve(rhs);
+}
+
+// Leonard & Graver's momentum-input form: accelerations for given u1 = P_p1_dot, u3 = P_p3_dot.
+Eigen::Vector3d momentum_form(const GliderModel<double>& m, const GliderState<double>& x, double u1,
+                              double u3) {
+  const auto& p = m.parameters();
+  const auto f = m.body_forces(x);
+  return {(f.Y - p.r_p3 * u1 + x[st::r_p1] * u3) / p.J2, (f.X1 - u1) / m.m1(x),
+          (f.X3 - u3) / m.m3(x)};
+}
+}  // namespace
+
+TEST_CASE("closed-form accelerations equal the 3x3 solve and the momentum form", "[model]") {
+  const GliderModel<double> m;
+  aug::test::RandomStates rnd;
+  const double mp = m.parameters().m_p, r3 = m.parameters().r_p3;
+  for (int k = 0; k < 500; ++k) {
+    const GliderState<double> x = rnd.state();
+    const double w1 = rnd.uniform(-5, 5);
+    const auto acc = m.accelerations(x, w1);
+    const Eigen::Vector3d closed(acc.omega2_dot, acc.v1_dot, acc.v3_dot);
+
+    const Eigen::Vector3d solved = solve_inertia_system(m, x, w1);
+    CHECK((closed - solved).cwiseAbs().maxCoeff() < 1e-12);
+
+    // Momentum inputs that produce the mass acceleration w1 (docs/model.md).
+    const double u1 = mp * (acc.v1_dot + w1 + r3 * acc.omega2_dot);
+    const double u3 =
+        mp * (acc.v3_dot - x[st::r_p1_dot] * x[st::omega2] - x[st::r_p1] * acc.omega2_dot);
+    const Eigen::Vector3d momentum = momentum_form(m, x, u1, u3);
+    CHECK((closed - momentum).cwiseAbs().maxCoeff() < 1e-12);
+  }
+}
+
+TEST_CASE("pitch split: omega2_dot = f1 - g1 w1 with g1 > 0", "[model]") {
+  const GliderModel<double> m;
+  aug::test::RandomStates rnd;
+  for (int k = 0; k < 200; ++k) {
+    const GliderState<double> x = rnd.state();
+    const double w1 = rnd.uniform(-20, 20);
+    const auto split = m.pitch_split(x);
+    CHECK(split.g1 > 0);
+    CHECK(m.accelerations(x, w1).omega2_dot == Approx(split.f1 - split.g1 * w1).margin(1e-12));
+  }
+  // Reference value quoted in docs: about 0.0313 at trim.
+  const auto trim = aug::compute_trim(m.parameters(), 25 * kDeg, 0.3).value();
+  CHECK(m.pitch_split(trim.state()).g1 == Approx(0.0313).epsilon(0.01));
+}
+
+TEST_CASE("derivative: kinematics and actuator integrators", "[model]") {
+  const GliderModel<double> m;
+  aug::test::RandomStates rnd;
+  const GliderState<double> x = rnd.state();
+  const aug::GliderInput<double> u(1.5, -0.02);
+  const auto dx = m.derivative(0.0, x, u);
+  const double th = x[st::theta], v1 = x[st::v1], v3 = x[st::v3];
+  CHECK(dx[st::theta] == x[st::omega2]);
+  CHECK(dx[st::r_p1] == x[st::r_p1_dot]);
+  CHECK(dx[st::r_p1_dot] == 1.5);
+  CHECK(dx[st::m_b] == -0.02);
+  CHECK(dx[st::x] == Approx(v1 * std::cos(th) + v3 * std::sin(th)));
+  CHECK(dx[st::z] == Approx(-v1 * std::sin(th) + v3 * std::cos(th)));
+  // Outputs.
+  CHECK(m.m_em(x) == Approx(40 + 9 + x[st::m_b] - 50));
+  CHECK(GliderModel<double>::alpha(x) == Approx(std::atan2(v3, v1)));
+  CHECK(GliderModel<double>::xi(x) == Approx(th - std::atan2(v3, v1)));
+  CHECK(GliderModel<double>::speed(x) == Approx(std::sqrt(v1 * v1 + v3 * v3)));
+}
+
+TEST_CASE("rotational damping opposes omega2", "[model]") {
+  const GliderModel<double> m;
+  auto x = aug::compute_trim(m.parameters(), -25 * kDeg, 0.3).value().state();
+  x[st::omega2] = 0.2;
+  CHECK(m.accelerations(x, 0).omega2_dot < 0);
+  x[st::omega2] = -0.2;
+  CHECK(m.accelerations(x, 0).omega2_dot > 0);
+}
+
+TEST_CASE("locked-mass linearisation has the eigenvalues quoted in the doc", "[model]") {
+  const GliderModel<double> m;
+  for (double xi_deg : {-25.0, 25.0}) {
+    const auto x0 = aug::compute_trim(m.parameters(), xi_deg * kDeg, 0.3).value().state();
+    const int idx[4] = {st::theta, st::omega2, st::v1, st::v3};
+    Eigen::Matrix4d J;
+    const aug::GliderInput<double> u = aug::GliderInput<double>::Zero();
+    for (int j = 0; j < 4; ++j) {
+      const double h = 1e-6;
+      GliderState<double> xp = x0, xm = x0;
+      xp[idx[j]] += h;
+      xm[idx[j]] -= h;
+      const auto dp = m.derivative(0, xp, u), dm = m.derivative(0, xm, u);
+      for (int i = 0; i < 4; ++i)
+        J(i, j) = (dp[idx[i]] - dm[idx[i]]) / (2 * h);
+    }
+    const Eigen::Vector4cd ev = J.eigenvalues();
+    std::vector<double> re;
+    for (int i = 0; i < 4; ++i) {
+      CHECK(std::abs(ev[i].imag()) < 1e-9);
+      re.push_back(ev[i].real());
+    }
+    std::sort(re.begin(), re.end());
+    INFO("xi = " << xi_deg << " deg");
+    CHECK(re[0] == Approx(-4.03).margin(0.01));
+    CHECK(re[1] == Approx(-0.378).margin(0.001));
+    CHECK(re[2] == Approx(-0.087).margin(0.001));
+    CHECK(re[3] == Approx(-0.025).margin(0.0005));
+  }
+}
+
+TEST_CASE("float model agrees with double to about 1e-5", "[model][float]") {
+  const GliderModel<double> md;
+  const GliderModel<float> mf;
+  aug::test::RandomStates rnd;
+  for (int k = 0; k < 200; ++k) {
+    const GliderState<double> x = rnd.state();
+    const aug::GliderInput<double> u(rnd.uniform(-5, 5), rnd.uniform(-0.05, 0.05));
+    const auto dd = md.derivative(0.0, x, u);
+    const auto df = mf.derivative(0.0f, x.cast<float>(), u.cast<float>());
+    const double scale = std::max(1.0, dd.cwiseAbs().maxCoeff());
+    CHECK((dd - df.cast<double>()).cwiseAbs().maxCoeff() / scale < 1e-5);
+  }
+}

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(aug_consumer LANGUAGES CXX)
+find_package(aug CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE aug::aug)
