@@ -1,0 +1,82 @@
+#pragma once
+// Generalised super-twisting algorithm with constant gains (Moreno & Osorio 2008), which is the
+// paper's "VGSTW" as printed (Eqs. 47-48, Table 3 with k1 = gamma_i1, k2 = gamma_i2,
+// k3 = gamma_i3):
+//   v = -k1 phi1(s) + z,   z_dot = -k2 phi2(s),
+//   phi1 = |s|^(1/2) sign(s) + k3 s,   phi2 = (1/2) sign(s) + (3/2) k3 |s|^(1/2) sign(s) + k3^2 s.
+
+#include "aug/control/output_limits.hpp"
+#include "aug/control/super_twisting.hpp"
+#include "aug/control/super_twisting_state.hpp"
+#include "aug/core/result.hpp"
+
+namespace aug::control {
+
+template <class Scalar>
+struct GeneralizedSuperTwistingParams {
+  Scalar k1{};  ///< gain on phi1 (gamma_i1)
+  Scalar k2{};  ///< gain on phi2 (gamma_i2)
+  Scalar k3{};  ///< linear term in phi1 (gamma_i3); 0 gives the classic STW with k2/2
+  OutputLimits<Scalar> limits{};
+  Discretisation discretisation = Discretisation::explicit_euler;
+
+  Status validate() const noexcept {
+    Status st = detail::check_positive("k1", k1);
+    if (st) st = detail::check_positive("k2", k2);
+    if (st) st = detail::check_non_negative("k3", k3);
+    if (st) st = limits.validate();
+    return st;
+  }
+
+  /// The classic STW with the linear terms removed: k1, k2/2 (phi2 carries sign(s)/2).
+  /// This is the fair STW baseline for a VGSTW gain set (sliding-mode-control.md).
+  SuperTwistingParams<Scalar> classic_equivalent() const noexcept {
+    SuperTwistingParams<Scalar> p;
+    p.k1 = k1;
+    p.k2 = Scalar(0.5) * k2;
+    p.limits = limits;
+    p.discretisation = discretisation;
+    return p;
+  }
+};
+
+template <class Scalar>
+class GeneralizedSuperTwisting : public detail::SuperTwistingState<Scalar> {
+ public:
+  using Params = GeneralizedSuperTwistingParams<Scalar>;
+
+  /// Zero gains, output always zero; build a working controller with create().
+  GeneralizedSuperTwisting() = default;
+
+  /// Refuses invalid parameters with an Error naming the field ("k1", "k2", "k3", ...).
+  static Result<GeneralizedSuperTwisting> create(const Params& params) noexcept {
+    const Status st = params.validate();
+    if (!st) return st.error();
+    return GeneralizedSuperTwisting(params);
+  }
+
+  const Params& params() const noexcept { return params_; }
+
+  /// {v, dz/dt} at (s, z), for a simulator that integrates z with the plant.
+  Derivative<Scalar> continuous(Scalar s, Scalar z) const noexcept {
+    return this->evaluate_continuous(s, z, gains());
+  }
+
+  /// One sample of the sampled controller: returns v_k and advances the internal z by dt.
+  Scalar update(Scalar s, Scalar dt) noexcept { return this->step(s, dt, gains()); }
+
+  /// Sets z so that the next (explicit) output equals v: a bumpless start from another law.
+  Status set_z_bumpless(Scalar s, Scalar v) noexcept { return this->bumpless(s, v, gains()); }
+
+ private:
+  explicit GeneralizedSuperTwisting(const Params& params) noexcept
+      : detail::SuperTwistingState<Scalar>(params.limits, params.discretisation), params_(params) {}
+
+  detail::GeneralizedGains<Scalar> gains() const noexcept {
+    return {params_.k1, params_.k2, params_.k3};
+  }
+
+  Params params_{};
+};
+
+}  // namespace aug::control

@@ -1,0 +1,1 @@
+aug_add_catch_test(aug_tests_control test_super_twisting.cpp)
