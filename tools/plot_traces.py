@@ -625,8 +625,8 @@ def make_parser():
     p = _Parser(
         prog=PROG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
-        description="Plot the CSV traces written by aug_sim: for every scenario, STW and VGSTW "
-                    "(whichever are present) overlaid, one multi-panel figure per topic.",
+        description="Plot the CSV traces written by aug_sim: for every scenario, STW and "
+                    "VGSTW\n(whichever are present) overlaid, one multi-panel figure per topic.",
         epilog="Input: DIR/<scenario>_<controller>.csv (controller stw or vgstw) and "
                "DIR/metrics.csv.\n"
                "Output, per scenario: <scenario>_pitch_buoyancy, _commands, _sliding, _internal "
@@ -644,7 +644,9 @@ def make_parser():
                    help="image format (default: png)")
     p.add_argument("--dpi", type=int, default=110, help="resolution of raster images (default: 110)")
     p.add_argument("--tail-fraction", type=float, default=0.25, metavar="F",
-                   help="the zoom panels cover the last F of the run duration (default: 0.25)")
+                   help="the 'last part of the run' panels cover the last F of the "
+                        "scenario's time span (default: 0.25; the m_em zoom always shows the "
+                        "first 10%%)")
     p.add_argument("--no-metrics", action="store_true",
                    help="do not require DIR/metrics.csv (no envelope marks, no band lines)")
     return p
