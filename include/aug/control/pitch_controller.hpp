@@ -46,8 +46,9 @@ struct PitchControllerParams {
       return Error{"w1_max", "must be > 0 (infinity for no limit)", static_cast<double>(w1_max)};
     Status st = nominal.validate();
     if (st) st = algorithm.validate();
-    if (st && !(nominal.r_p3 != Scalar(0)))
-      return Error{"r_p3", "the pitch has no direct input (g1 = 0) when r_p3 = 0",
+    // g1 has the sign of r_p3; r_p3 = 0 leaves the pitch without a direct input (g1 = 0).
+    if (st && !(nominal.r_p3 > Scalar(0)))
+      return Error{"r_p3", "must be > 0 (mass below the centre of buoyancy; g1 = 0 at r_p3 = 0)",
                    static_cast<double>(nominal.r_p3)};
     return st;
   }
@@ -168,8 +169,8 @@ class PitchController {
 
   // |w1| <= w1_max expressed as limits on v (w1 decreases with v).
   OutputLimits<Scalar> shifted_limits(Scalar u1_eq, Scalar g1) const noexcept {
-    OutputLimits<Scalar> l = params_.algorithm_limits();
-    const Scalar k = params_.input_gain == InputGain::normalised ? g1 : Scalar(1);
+    OutputLimits<Scalar> l = algorithm_.state().limits();  // keeps the configured z_max
+    const Scalar k = params_.input_gain == InputGain::normalised ? g1 : Scalar(1);  // > 0
     l.v_min = k * (u1_eq - params_.w1_max);
     l.v_max = k * (u1_eq + params_.w1_max);
     return l;

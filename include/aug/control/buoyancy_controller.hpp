@@ -1,0 +1,133 @@
+#pragma once
+// The paper's net-buoyancy channel (Eqs. 36, 40): s2 = m_b - m_b_d (= m_em - m_em_d),
+// u_b = m_b_d_dot + v, with v the super-twisting output for s2 (input gain +1).
+
+#include <limits>
+
+#include "aug/control/super_twisting_algorithm.hpp"
+
+namespace aug::control {
+
+/// m_b_d and its rate [kg, kg/s].
+template <class Scalar>
+struct BuoyancyReference {
+  Scalar m_b_d{};
+  Scalar m_b_d_dot{};
+};
+
+template <class Scalar>
+struct BuoyancyControllerParams {
+  AlgorithmParams<Scalar> algorithm{};
+  /// The paper's known-disturbance term (-delta2 in u2_eq); off by default.
+  bool known_disturbance = false;
+  Scalar u_b_max = std::numeric_limits<Scalar>::infinity();  ///< |u_b| limit [kg/s]
+
+  Status validate() const noexcept {
+    if (!(u_b_max > Scalar(0)))
+      return Error{"u_b_max", "must be > 0 (infinity for no limit)", static_cast<double>(u_b_max)};
+    return algorithm.validate();
+  }
+};
+
+template <class Scalar>
+struct BuoyancyOutput {
+  Scalar u_b{};    ///< ballast-rate command, after the limit [kg/s]
+  Scalar s2{};     ///< sliding variable [kg]
+  Scalar z_dot{};  ///< dz/dt (continuous form)
+  bool valid = true;
+};
+
+template <class Scalar>
+class BuoyancyController {
+ public:
+  using Params = BuoyancyControllerParams<Scalar>;
+
+  BuoyancyController() = default;
+
+  static Result<BuoyancyController> create(const Params& p) noexcept {
+    const Status st = p.validate();
+    if (!st) return st.error();
+    BuoyancyController c;
+    c.params_ = p;
+    c.algorithm_ = SuperTwistingAlgorithm<Scalar>::create(p.algorithm).value();
+    return c;
+  }
+
+  const Params& params() const noexcept { return params_; }
+  SuperTwistingAlgorithm<Scalar>& algorithm() noexcept { return algorithm_; }
+  const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return algorithm_; }
+  Scalar z() const noexcept { return algorithm_.state().z(); }
+
+  BuoyancyOutput<Scalar> continuous(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar z,
+                                    Scalar delta2 = Scalar(0)) const noexcept {
+    BuoyancyOutput<Scalar> out;
+    Scalar u_eq{};
+    if (!prepare(m_b, ref, delta2, out, u_eq)) return out;
+    SuperTwistingAlgorithm<Scalar> alg = algorithm_;
+    alg.state().set_output_limits(shifted_limits(u_eq));
+    const Derivative<Scalar> d = alg.continuous(out.s2, z);
+    out.valid = d.valid;
+    out.z_dot = d.z_dot;
+    out.u_b = u_eq + d.v;
+    return out;
+  }
+
+  /// Sampled form; a non-finite input holds the last u_b and raises fault().
+  Scalar update(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar dt,
+                Scalar delta2 = Scalar(0)) noexcept {
+    BuoyancyOutput<Scalar> out;
+    Scalar u_eq{};
+    if (!prepare(m_b, ref, delta2, out, u_eq)) {
+      fault_ = true;
+      return last_.u_b;
+    }
+    algorithm_.state().set_output_limits(shifted_limits(u_eq));
+    const bool had_fault = algorithm_.state().fault();
+    const Scalar v = algorithm_.update(out.s2, dt);
+    if (algorithm_.state().fault() && !had_fault) {
+      fault_ = true;
+      return last_.u_b;
+    }
+    out.u_b = u_eq + v;
+    last_ = out;
+    return out.u_b;
+  }
+
+  const BuoyancyOutput<Scalar>& last() const noexcept { return last_; }
+  bool fault() const noexcept { return fault_ || algorithm_.state().fault(); }
+  void clear_fault() noexcept {
+    fault_ = false;
+    algorithm_.state().clear_fault();
+  }
+  void reset() noexcept {
+    algorithm_.state().reset();
+    last_ = {};
+    fault_ = false;
+  }
+
+ private:
+  bool prepare(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar delta2,
+               BuoyancyOutput<Scalar>& out, Scalar& u_eq) const noexcept {
+    using aug::detail::is_finite;
+    if (!is_finite(m_b) || !is_finite(ref.m_b_d) || !is_finite(ref.m_b_d_dot) || !is_finite(delta2))
+      return out.valid = false;
+    out.s2 = m_b - ref.m_b_d;
+    u_eq = ref.m_b_d_dot - (params_.known_disturbance ? delta2 : Scalar(0));
+    return true;
+  }
+
+  // |u_b| <= u_b_max expressed as limits on v = u_b - u_eq.
+  OutputLimits<Scalar> shifted_limits(Scalar u_eq) const noexcept {
+    OutputLimits<Scalar> l = algorithm_.state().limits();
+    l.v_min = -params_.u_b_max - u_eq;
+    l.v_max = params_.u_b_max - u_eq;
+    return l;
+  }
+
+  Params params_{};
+  SuperTwistingAlgorithm<Scalar> algorithm_{};
+  BuoyancyOutput<Scalar> last_{};
+  bool fault_ = false;
+};
+
+}  // namespace aug::control
