@@ -1,0 +1,367 @@
+#pragma once
+// CvodeStepper<N>: SUNDIALS CVODE (6.4, double precision) behind the same system shape as Rk4:
+// `sys(const State& x, State& dxdt, double t)` with State = Eigen::Matrix<double, N, 1>.
+//
+// Host-side only (heap, SUNDIALS, may rethrow what `sys` throws); link aug::cvode (CMake option
+// AUG_WITH_SUNDIALS). The stepper knows nothing of sign(): keeping discontinuities out of the
+// right-hand side is the caller's job. Integrate between control samples (zero-order hold captured
+// inside `sys`) and let each integrate() call restart CVODE (sliding-mode-control.md,
+// "Discretisation and simulation").
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <type_traits>
+#include <utility>
+
+#include <Eigen/Core>
+
+#include "aug/core/result.hpp"
+
+namespace aug {
+namespace sim {
+
+enum class CvodeMethod {
+  bdf,    ///< backward differentiation formulas (stiff problems; the default)
+  adams,  ///< Adams-Moulton (non-stiff problems)
+};
+
+struct CvodeOptions {
+  CvodeMethod method = CvodeMethod::bdf;
+  double rtol = 1e-8;         ///< relative tolerance, finite and > 0
+  double atol = 1e-10;        ///< absolute tolerance (every component), finite and > 0
+  long max_steps = 100000;    ///< internal steps allowed per integrate() call, > 0
+  double initial_step = 0.0;  ///< first step after each (re)initialisation; 0 = CVODE's estimate
+  double max_step = 0.0;      ///< largest internal step; 0 = unbounded
+  double min_step = 0.0;      ///< smallest internal step; 0 = none (must be <= max_step if set)
+  int max_order = 0;          ///< 0 = method default (BDF 5, Adams 12); else 1..5 / 1..12
+  /// true (default): every integrate() call restarts CVODE with CVodeReInit, as a sampled-data
+  /// loop needs (the zero-order-held input inside sys may have changed at t0, and CVODE's history
+  /// would straddle the jump). false: restart only when x was changed from outside, t0 differs from
+  /// where the last call stopped, or the last call failed; for a right-hand side that is smooth
+  /// across calls (e.g. dense output of one continuous trajectory).
+  bool reinit_each_call = true;
+  /// A right-hand side value that is not finite is reported to CVODE as a recoverable failure
+  /// (return 1: CVODE retries with a smaller step) when true, as unrecoverable (return -1) when
+  /// false.
+  bool nonfinite_rhs_recoverable = true;
+};
+
+/// Checks every field; the Error names the first offending one.
+inline Status validate(const CvodeOptions& o) noexcept {
+  if (!detail::is_finite(o.rtol) || !(o.rtol > 0.0)) {
+    return Error{"rtol", "relative tolerance must be finite and > 0", o.rtol};
+  }
+  if (!detail::is_finite(o.atol) || !(o.atol > 0.0)) {
+    return Error{"atol", "absolute tolerance must be finite and > 0", o.atol};
+  }
+  if (o.max_steps <= 0) {
+    return Error{"max_steps", "maximum number of steps must be > 0", double(o.max_steps)};
+  }
+  if (!detail::is_finite(o.initial_step) || o.initial_step < 0.0) {
+    return Error{"initial_step", "initial step must be finite and >= 0 (0: CVODE's estimate)",
+                 o.initial_step};
+  }
+  if (!detail::is_finite(o.max_step) || o.max_step < 0.0) {
+    return Error{"max_step", "maximum step must be finite and >= 0 (0: unbounded)", o.max_step};
+  }
+  if (!detail::is_finite(o.min_step) || o.min_step < 0.0) {
+    return Error{"min_step", "minimum step must be finite and >= 0 (0: none)", o.min_step};
+  }
+  if (o.max_step > 0.0 && o.min_step > o.max_step) {
+    return Error{"min_step", "minimum step must not exceed max_step", o.min_step, true, o.max_step};
+  }
+  const int order_limit = o.method == CvodeMethod::bdf ? 5 : 12;
+  if (o.max_order < 0 || o.max_order > order_limit) {
+    return Error{"max_order", "maximum order must be 0 (default) or 1..5 (BDF) / 1..12 (Adams)",
+                 double(o.max_order), true, double(order_limit)};
+  }
+  return Ok{};
+}
+
+/// What one integrate() call did. On failure x holds CVODE's solution at `t` (the last time it
+/// reached), so a caller can report where the trouble started.
+struct CvodeResult {
+  int flag = CV_SUCCESS;       ///< CVODE's return flag (CV_SUCCESS or CV_TSTOP_RETURN when ok)
+  char flag_name[32] = {};     ///< CVodeGetReturnFlagName(flag), e.g. "CV_TOO_MUCH_WORK"
+  char message[256] = {};      ///< CVODE's (or the stepper's) last error message, "" if none
+  double t = 0.0;              ///< time reached (== t1 exactly on success)
+  long steps = 0;              ///< internal steps taken by this call
+  bool reinitialised = false;  ///< whether this call restarted CVODE (CVodeReInit)
+  bool rhs_nonfinite = false;  ///< the right-hand side produced a non-finite value in this call
+
+  bool ok() const noexcept { return flag >= 0; }
+  explicit operator bool() const noexcept { return ok(); }
+};
+
+/// Counters since construction.
+struct CvodeStats {
+  long reinits = 0;    ///< CVodeReInit calls
+  long steps = 0;      ///< internal steps over all integrate() calls
+  long rhs_evals = 0;  ///< right-hand side evaluations over all calls (incl. difference Jacobians)
+};
+
+template <int N>
+class CvodeStepper {
+  static_assert(N > 0, "CvodeStepper: N must be a positive compile-time dimension");
+
+ public:
+  using State = Eigen::Matrix<double, N, 1>;
+  using Scalar = double;
+
+  /// Builds every SUNDIALS object. Invalid options or a SUNDIALS set-up failure leave the stepper
+  /// not ok(): status() says why and every integrate() returns CV_ILL_INPUT or CV_MEM_FAIL.
+  explicit CvodeStepper(const CvodeOptions& options = CvodeOptions{})
+      : impl_(std::make_unique<Impl>()) {
+    impl_->setup(options);
+  }
+
+  CvodeStepper(const CvodeStepper&) = delete;
+  CvodeStepper& operator=(const CvodeStepper&) = delete;
+  CvodeStepper(CvodeStepper&&) noexcept = default;  ///< the moved-from stepper is unusable
+  CvodeStepper& operator=(CvodeStepper&&) noexcept = default;
+  ~CvodeStepper() = default;
+
+  bool ok() const noexcept { return impl_ && impl_->setup_status.ok(); }
+  /// Ok, or why construction failed (the options field, or "SUNDIALS" for an allocation failure).
+  Status status() const noexcept {
+    if (!impl_) return Error{"CvodeStepper", "moved from"};
+    return impl_->setup_status;
+  }
+  const CvodeOptions& options() const noexcept {
+    static const CvodeOptions defaults{};
+    return impl_ ? impl_->options : defaults;
+  }
+  CvodeStats stats() const noexcept { return impl_ ? impl_->stats : CvodeStats{}; }
+
+  /// Forces the next integrate() call to restart CVODE (only needed with reinit_each_call=false,
+  /// when the right-hand side changed discontinuously without x or t0 changing).
+  void request_reinit() noexcept {
+    if (impl_) impl_->need_reinit = true;
+  }
+
+  /// Advances x from t0 to t1 (t1 >= t0) with CV_NORMAL and stop time t1, so CVODE never
+  /// evaluates sys beyond t1. Restarts CVODE as described at CvodeOptions::reinit_each_call.
+  /// An exception thrown by sys is rethrown here (after CVODE has been stopped cleanly).
+  template <class System>
+  CvodeResult integrate(System&& sys, State& x, double t0, double t1) {
+    CvodeResult r;
+    r.t = t0;
+    if (!impl_) return fail(r, CV_MEM_NULL, "CvodeStepper was moved from");
+    Impl& im = *impl_;
+    if (!im.setup_status.ok()) {
+      const Error& e = im.setup_status.error();
+      return fail(r, validate(im.options).ok() ? CV_MEM_FAIL : CV_ILL_INPUT, e.field, e.reason);
+    }
+    if (!detail::is_finite(t0)) return fail(r, CV_ILL_INPUT, "t0", "must be finite");
+    if (!detail::is_finite(t1)) return fail(r, CV_ILL_INPUT, "t1", "must be finite");
+    if (t1 < t0) return fail(r, CV_ILL_INPUT, "t1", "must not precede t0");
+    for (int i = 0; i < N; ++i) {
+      if (!detail::is_finite(x[i])) return fail(r, CV_ILL_INPUT, "x", "initial state not finite");
+    }
+    if (t1 == t0) {
+      set_flag_name(r);
+      return r;
+    }
+
+    im.message[0] = '\0';
+    im.nonfinite = false;
+    im.pending = nullptr;
+    double* y = N_VGetArrayPointer(im.y);
+    const bool restart =
+        im.need_reinit || im.options.reinit_each_call || t0 != im.t_last || x != im.x_last;
+    if (restart) {
+      Eigen::Map<State> y0(y);
+      y0 = x;
+      if (int f = CVodeReInit(im.mem, t0, im.y); f != CV_SUCCESS) return finish(r, f, x);
+      ++im.stats.reinits;
+      im.need_reinit = false;
+      r.reinitialised = true;
+    }
+    if (int f = CVodeSetStopTime(im.mem, t1); f != CV_SUCCESS) return finish(r, f, x);
+
+    long steps_before = 0, rhs_before = 0;
+    CVodeGetNumSteps(im.mem, &steps_before);
+    CVodeGetNumRhsEvals(im.mem, &rhs_before);
+
+    using Sys = std::remove_reference_t<System>;
+    im.sys = const_cast<void*>(static_cast<const void*>(std::addressof(sys)));
+    im.call = &Impl::template call_system<Sys>;
+
+    double t_reached = t0;
+    const int flag = CVode(im.mem, t1, im.y, &t_reached, CV_NORMAL);
+
+    im.sys = nullptr;
+    im.call = nullptr;
+    long steps_after = 0, rhs_after = 0;
+    CVodeGetNumSteps(im.mem, &steps_after);
+    CVodeGetNumRhsEvals(im.mem, &rhs_after);
+    r.steps = steps_after - steps_before;
+    im.stats.steps += r.steps;
+    im.stats.rhs_evals += rhs_after - rhs_before;
+    r.rhs_nonfinite = im.nonfinite;
+    r.t = t_reached;
+    x = Eigen::Map<const State>(y);
+    finish(r, flag, x);
+
+    if (im.pending) {
+      std::exception_ptr e = std::move(im.pending);
+      im.pending = nullptr;
+      std::rethrow_exception(e);
+    }
+    return r;
+  }
+
+ private:
+  struct Impl {
+    CvodeOptions options{};
+    Status setup_status = Ok{};
+    SUNContext ctx = nullptr;
+    N_Vector y = nullptr;
+    SUNMatrix A = nullptr;
+    SUNLinearSolver LS = nullptr;
+    void* mem = nullptr;
+
+    // the system of the integrate() call in progress, type-erased
+    void* sys = nullptr;
+    int (*call)(Impl&, double, const double*, double*) = nullptr;
+    std::exception_ptr pending;
+    bool nonfinite = false;
+    char message[256] = {};
+
+    bool need_reinit = true;
+    double t_last = 0.0;
+    State x_last = State::Zero();
+    State x_tmp = State::Zero();
+    State dx_tmp = State::Zero();
+    CvodeStats stats{};
+
+    Impl() = default;
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+    ~Impl() {
+      if (mem) CVodeFree(&mem);
+      if (LS) SUNLinSolFree(LS);
+      if (A) SUNMatDestroy(A);
+      if (y) N_VDestroy(y);
+      if (ctx) SUNContext_Free(&ctx);
+    }
+
+    void setup(const CvodeOptions& o) {
+      options = o;
+      setup_status = validate(o);
+      if (!setup_status.ok()) return;
+      const Error alloc{"SUNDIALS", "could not create the CVODE solver objects"};
+      if (SUNContext_Create(nullptr, &ctx) != 0 || !ctx) {
+        setup_status = alloc;
+        return;
+      }
+      y = N_VNew_Serial(N, ctx);
+      A = y ? SUNDenseMatrix(N, N, ctx) : nullptr;
+      LS = A ? SUNLinSol_Dense(y, A, ctx) : nullptr;
+      if (!LS) {
+        setup_status = alloc;
+        return;
+      }
+      N_VConst(0.0, y);
+      void* m = CVodeCreate(o.method == CvodeMethod::bdf ? CV_BDF : CV_ADAMS, ctx);
+      if (!m) {
+        setup_status = alloc;
+        return;
+      }
+      bool good = CVodeInit(m, &Impl::rhs, 0.0, y) == CV_SUCCESS;
+      mem = m;  // owned from here on (CVodeFree in the destructor), even if CVodeInit failed
+      good = good && CVodeSetUserData(mem, this) == CV_SUCCESS;
+      good = good && CVodeSetErrHandlerFn(mem, &Impl::on_error, this) == CV_SUCCESS;
+      good = good && CVodeSStolerances(mem, o.rtol, o.atol) == CV_SUCCESS;
+      good = good && CVodeSetLinearSolver(mem, LS, A) == CV_SUCCESS;
+      good = good && CVodeSetMaxNumSteps(mem, o.max_steps) == CV_SUCCESS;
+      good = good && CVodeSetInitStep(mem, o.initial_step) == CV_SUCCESS;
+      good = good && CVodeSetMaxStep(mem, o.max_step) == CV_SUCCESS;
+      good = good && CVodeSetMinStep(mem, o.min_step) == CV_SUCCESS;
+      if (o.max_order > 0) good = good && CVodeSetMaxOrd(mem, o.max_order) == CV_SUCCESS;
+      if (!good) setup_status = Error{"SUNDIALS", "CVODE refused the solver settings"};
+    }
+
+    template <class Sys>
+    static int call_system(Impl& im, double t, const double* yv, double* ydot) {
+      im.x_tmp = Eigen::Map<const State>(yv);
+      (*static_cast<Sys*>(im.sys))(static_cast<const State&>(im.x_tmp), im.dx_tmp, t);
+      for (int i = 0; i < N; ++i) {
+        if (!detail::is_finite(im.dx_tmp[i])) {
+          if (!im.nonfinite) {
+            std::snprintf(im.message, sizeof im.message,
+                          "right-hand side component %d is not finite at t = %.17g", i, t);
+          }
+          im.nonfinite = true;
+          return im.options.nonfinite_rhs_recoverable ? 1 : -1;
+        }
+      }
+      Eigen::Map<State> out(ydot);
+      out = im.dx_tmp;
+      return 0;
+    }
+
+    static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user_data) {
+      Impl& im = *static_cast<Impl*>(user_data);
+      if (!im.call) return -1;  // CVODE only calls back from inside integrate()
+      try {
+        return im.call(im, t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
+      } catch (...) {
+        im.pending = std::current_exception();
+        return -1;  // unrecoverable: CVODE stops with CV_RHSFUNC_FAIL, integrate() rethrows
+      }
+    }
+
+    static void on_error(int error_code, const char* module, const char* function, char* msg,
+                         void* user_data) {
+      Impl& im = *static_cast<Impl*>(user_data);
+      if (error_code > 0) return;  // warnings (e.g. t + h == t) do not replace an error message
+      if (im.nonfinite) return;    // keep the more useful "not finite" message
+      std::snprintf(im.message, sizeof im.message, "%s %s: %s", module ? module : "",
+                    function ? function : "", msg ? msg : "");
+    }
+  };
+
+  static void set_flag_name(CvodeResult& r) noexcept {
+    char* name = CVodeGetReturnFlagName(r.flag);  // malloc'ed by SUNDIALS 6: ours to free
+    if (name) {
+      std::snprintf(r.flag_name, sizeof r.flag_name, "%s", name);
+      std::free(name);
+    } else {
+      std::snprintf(r.flag_name, sizeof r.flag_name, "%d", r.flag);
+    }
+  }
+
+  static CvodeResult& fail(CvodeResult& r, int flag, const char* what, const char* reason = "") {
+    r.flag = flag;
+    std::snprintf(r.message, sizeof r.message, "%s%s%s", what, reason[0] ? ": " : "", reason);
+    set_flag_name(r);
+    return r;
+  }
+
+  // Records the flag and the state CVODE stopped in; a failed call makes the next one restart.
+  CvodeResult& finish(CvodeResult& r, int flag, const State& x) {
+    Impl& im = *impl_;
+    r.flag = flag;
+    set_flag_name(r);
+    std::memcpy(r.message, im.message, sizeof r.message);
+    im.t_last = r.t;
+    im.x_last = x;
+    if (flag < 0) im.need_reinit = true;
+    return r;
+  }
+
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sim
+}  // namespace aug
