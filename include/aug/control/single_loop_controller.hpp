@@ -1,0 +1,119 @@
+#pragma once
+// The paper's control structure: one sliding loop per channel, the pitch loop commanding the
+// moving-mass acceleration w1 directly (PitchController) and the buoyancy loop the ballast rate
+// (BuoyancyController). Both channels in one object: what an autopilot calls every sample.
+
+#include <Eigen/Core>
+
+#include "aug/control/buoyancy_controller.hpp"
+#include "aug/control/pitch_controller.hpp"
+
+namespace aug::control {
+
+/// References of both channels.
+template <class Scalar>
+struct GliderReference {
+  PitchReference<Scalar> pitch{};
+  BuoyancyReference<Scalar> buoyancy{};
+};
+
+/// The disturbances a "known disturbance" controller is told about (paper's variant only).
+template <class Scalar>
+struct KnownDisturbance {
+  Scalar delta1{};
+  Scalar delta2{};
+};
+
+/// One evaluation of a two-channel structure: the commands and what a trace shows.
+template <class Scalar>
+struct ControlSample {
+  GliderInput<Scalar> u = GliderInput<Scalar>::Zero();  ///< [w1, u_b]
+  Scalar s1{}, s2{};  ///< sliding variables of the pitch and buoyancy loops
+  Scalar z1{}, z2{};  ///< super-twisting integrals of the pitch and buoyancy loops
+  bool valid = true;
+};
+
+template <class Scalar>
+struct SingleLoopParams {
+  PitchControllerParams<Scalar> pitch{};
+  BuoyancyControllerParams<Scalar> buoyancy{};
+
+  Status validate() const noexcept {
+    const Status st = pitch.validate();
+    return st ? buoyancy.validate() : st;
+  }
+};
+
+template <class Scalar>
+class SingleLoopController {
+ public:
+  using Params = SingleLoopParams<Scalar>;
+  using State = GliderState<Scalar>;
+  static constexpr int integral_count = 2;
+  using Integrals = Eigen::Matrix<Scalar, integral_count, 1>;  ///< [z1, z2]
+
+  SingleLoopController() = default;
+
+  static Result<SingleLoopController> create(const Params& p) noexcept {
+    const auto pitch = PitchController<Scalar>::create(p.pitch);
+    if (!pitch) return pitch.error();
+    const auto buoyancy = BuoyancyController<Scalar>::create(p.buoyancy);
+    if (!buoyancy) return buoyancy.error();
+    SingleLoopController c;
+    c.pitch_ = pitch.value();
+    c.buoyancy_ = buoyancy.value();
+    return c;
+  }
+
+  /// Sampled form: the commands for this sample; advances both integrals by dt.
+  ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref, Scalar dt,
+                               const KnownDisturbance<Scalar>& d = {}) noexcept {
+    ControlSample<Scalar> out;
+    out.u[input::w1] = pitch_.update(x, ref.pitch, dt, d.delta1);
+    out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
+    out.s1 = pitch_.last().s1;
+    out.s2 = buoyancy_.last().s2;
+    out.z1 = pitch_.z();
+    out.z2 = buoyancy_.z();
+    out.valid = !fault();
+    return out;
+  }
+
+  /// Continuous form at integrals z: the commands, and dz/dt into z_dot.
+  ControlSample<Scalar> continuous(const State& x, const GliderReference<Scalar>& ref,
+                                   const Integrals& z, Integrals& z_dot,
+                                   const KnownDisturbance<Scalar>& d = {}) const noexcept {
+    const PitchOutput<Scalar> p = pitch_.continuous(x, ref.pitch, z[0], d.delta1);
+    const BuoyancyOutput<Scalar> b =
+        buoyancy_.continuous(x[state::m_b], ref.buoyancy, z[1], d.delta2);
+    ControlSample<Scalar> out;
+    out.u << p.w1, b.u_b;
+    out.s1 = p.s1;
+    out.s2 = b.s2;
+    out.z1 = z[0];
+    out.z2 = z[1];
+    out.valid = p.valid && b.valid;
+    z_dot << p.z_dot, b.z_dot;
+    return out;
+  }
+
+  Integrals integrals() const noexcept { return Integrals(pitch_.z(), buoyancy_.z()); }
+  void set_integrals(const Integrals& z) noexcept {
+    pitch_.algorithm().state().set_z(z[0]);
+    buoyancy_.algorithm().state().set_z(z[1]);
+  }
+
+  bool fault() const noexcept { return pitch_.fault() || buoyancy_.fault(); }
+  void reset() noexcept {
+    pitch_.reset();
+    buoyancy_.reset();
+  }
+  PitchController<Scalar>& pitch() noexcept { return pitch_; }
+  BuoyancyController<Scalar>& buoyancy() noexcept { return buoyancy_; }
+
+ private:
+  PitchController<Scalar> pitch_{};
+  BuoyancyController<Scalar> buoyancy_{};
+};
+
+}  // namespace aug::control
