@@ -122,13 +122,11 @@ TEST_CASE("CVODE over consecutive samples with a zero-order-held input matches R
     const Rk4<State2> rk4;
     State2 x_cv(0.5, 0.0), x_rk(0.5, 0.0);
     double max_err = 0.0;
-    double max_jump = 0.0;
     for (int k = 0; k < samples; ++k) {
       const double t0 = k * Ts, t1 = (k + 1) * Ts;
       // sampled feedback with a step in the reference: u jumps at every sample
       u_cv = (k < 25 ? 1.0 : -0.5) - 0.8 * x_cv[1];
       u_rk = (k < 25 ? 1.0 : -0.5) - 0.8 * x_rk[1];
-      if (k > 0) max_jump = std::max(max_jump, std::abs(u_cv - (-0.8 * x_cv[1])));
       const CvodeResult r = cv.integrate(plant_cv, x_cv, t0, t1);
       REQUIRE(r.ok());
       REQUIRE(r.t == t1);
@@ -215,34 +213,40 @@ TEST_CASE("CVODE turns a non-finite right-hand side into a reported failure") {
   };
   State1 x;
 
-  SECTION("recoverable (default): CVODE retries, then gives up") {
+  SECTION("default (unrecoverable): CV_RHSFUNC_FAIL where the NaN appears") {
     CvodeStepper<1> cv;
     x << 1.0;
     const CvodeResult r = cv.integrate(nan_after(0.5), x, 0.0, 2.0);
     INFO(r.flag_name << " " << r.message);
     REQUIRE_FALSE(r.ok());
+    CHECK(named(r, "CV_RHSFUNC_FAIL"));
     CHECK(r.rhs_nonfinite);
-    CHECK((named(r, "CV_REPTD_RHSFUNC_ERR") || named(r, "CV_CONV_FAILURE") ||
-           named(r, "CV_ERR_FAILURE") || named(r, "CV_TOO_MUCH_WORK")));
     CHECK(r.t <= 0.5);
-    CHECK(r.t > 0.4);
+    CHECK(r.t > 0.2);
     CHECK(std::isfinite(x[0]));
-    CHECK(x[0] == Approx(std::exp(-r.t)).epsilon(1e-6));
+    CHECK(x[0] == Approx(std::exp(-r.t)).epsilon(1e-6));  // x is the solution at r.t
     CHECK(std::string(r.message).find("not finite") != std::string::npos);
   }
-  SECTION("unrecoverable: CV_RHSFUNC_FAIL") {
+  SECTION("recoverable: CVODE retries with smaller steps, then gives up") {
     CvodeOptions o;
-    o.nonfinite_rhs_recoverable = false;
+    o.nonfinite_rhs_recoverable = true;
+    o.max_steps = 5000;
     CvodeStepper<1> cv(o);
     x << 1.0;
     const CvodeResult r = cv.integrate(nan_after(0.5), x, 0.0, 2.0);
+    INFO(r.flag_name << " " << r.message);
     REQUIRE_FALSE(r.ok());
-    CHECK(named(r, "CV_RHSFUNC_FAIL"));
+    CHECK((named(r, "CV_TOO_MUCH_WORK") || named(r, "CV_REPTD_RHSFUNC_ERR")));
     CHECK(r.rhs_nonfinite);
-    CHECK(std::isfinite(x[0]));
+    CHECK(r.t <= 0.5);
+    CHECK(r.t > 0.49);  // crawled up to the singularity
+    CHECK(x[0] == Approx(std::exp(-r.t)).epsilon(1e-6));
+    CHECK(std::string(r.message).find("not finite") != std::string::npos);
   }
   SECTION("NaN at the very first evaluation") {
-    CvodeStepper<1> cv;
+    CvodeOptions o;
+    o.nonfinite_rhs_recoverable = true;
+    CvodeStepper<1> cv(o);
     x << 1.0;
     const CvodeResult r = cv.integrate(nan_after(-1.0), x, 0.0, 2.0);
     REQUIRE_FALSE(r.ok());
@@ -252,6 +256,7 @@ TEST_CASE("CVODE turns a non-finite right-hand side into a reported failure") {
     // the stepper recovers on the next call with a sane system
     const CvodeResult ok = cv.integrate(nan_after(10.0), x, 0.0, 1.0);
     CHECK(ok.ok());
+    CHECK_FALSE(ok.rhs_nonfinite);
     CHECK(ok.message[0] == '\0');
     CHECK(x[0] == Approx(std::exp(-1.0)).epsilon(1e-6));
   }

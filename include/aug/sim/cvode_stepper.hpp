@@ -49,10 +49,12 @@ struct CvodeOptions {
   /// where the last call stopped, or the last call failed; for a right-hand side that is smooth
   /// across calls (e.g. dense output of one continuous trajectory).
   bool reinit_each_call = true;
-  /// A right-hand side value that is not finite is reported to CVODE as a recoverable failure
-  /// (return 1: CVODE retries with a smaller step) when true, as unrecoverable (return -1) when
-  /// false.
-  bool nonfinite_rhs_recoverable = true;
+  /// A right-hand side value that is not finite stops CVODE with CV_RHSFUNC_FAIL (the callback
+  /// returns -1) when false (default). When true the callback returns 1 (recoverable): CVODE
+  /// retries with smaller steps, which rescues a trial step that overflowed, but crawls towards a
+  /// genuine singularity until CV_TOO_MUCH_WORK or CV_REPTD_RHSFUNC_ERR (at t = t0:
+  /// CV_FIRST_RHSFUNC_ERR). Either way CvodeResult::rhs_nonfinite and message say what happened.
+  bool nonfinite_rhs_recoverable = false;
 };
 
 /// Checks every field; the Error names the first offending one.
