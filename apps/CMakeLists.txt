@@ -3,3 +3,14 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(aug_trim aug_trim.cpp)
 target_link_libraries(aug_trim PRIVATE aug::aug CLI11::CLI11 aug_project_options)
 install(TARGETS aug_trim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(AUG_WITH_SUNDIALS)
+  find_package(tomlplusplus REQUIRED)
+  add_executable(aug_sim aug_sim.cpp)
+  target_link_libraries(aug_sim PRIVATE aug::aug aug::cvode CLI11::CLI11 tomlplusplus::tomlplusplus
+                                        aug_project_options)
+  target_compile_definitions(
+    aug_sim PRIVATE AUG_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios"
+                    AUG_INSTALL_SCENARIO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aug/scenarios")
+  install(TARGETS aug_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

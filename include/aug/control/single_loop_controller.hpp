@@ -69,12 +69,12 @@ class SingleLoopController {
   ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref, Scalar dt,
                                const KnownDisturbance<Scalar>& d = {}) noexcept {
     ControlSample<Scalar> out;
+    out.z1 = pitch_.z();  // the integrals this sample's output uses (z_k, before the update)
+    out.z2 = buoyancy_.z();
     out.u[input::w1] = pitch_.update(x, ref.pitch, dt, d.delta1);
     out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
     out.s1 = pitch_.last().s1;
     out.s2 = buoyancy_.last().s2;
-    out.z1 = pitch_.z();
-    out.z2 = buoyancy_.z();
     out.valid = !fault();
     return out;
   }

@@ -69,7 +69,7 @@ class Rk4 {
   template <class System>
   Result<int> integrate(System&& sys, State& x, Scalar t0, Scalar t1, Scalar max_dt) const
       noexcept(nothrow_system<std::remove_reference_t<System>>) {
-    if (!detail::is_finite(max_dt) || !(max_dt > Scalar(0))) {
+    if (!aug::detail::is_finite(max_dt) || !(max_dt > Scalar(0))) {
       return Error{"max_dt", "RK4 maximum step must be finite and > 0", double(max_dt)};
     }
     const Status span = check_span(t0, t1);
@@ -91,8 +91,8 @@ class Rk4 {
 
  private:
   static Status check_span(Scalar t0, Scalar t1) noexcept {
-    if (!detail::is_finite(t0)) return Error{"t0", "start time must be finite", double(t0)};
-    if (!detail::is_finite(t1)) return Error{"t1", "end time must be finite", double(t1)};
+    if (!aug::detail::is_finite(t0)) return Error{"t0", "start time must be finite", double(t0)};
+    if (!aug::detail::is_finite(t1)) return Error{"t1", "end time must be finite", double(t1)};
     if (t1 < t0) {
       return Error{"t1", "end time must not precede the start time t0", double(t1), true,
                    double(t0)};

@@ -1,0 +1,284 @@
+// aug_sim: closed-loop simulation of the glider scenarios, writing one CSV trace per
+// (scenario, controller) and a metrics table. See README "aug_sim".
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aug/sim/closed_loop.hpp"
+#include "aug/sim/cvode_plant_integrator.hpp"
+#include "aug/sim/metrics.hpp"
+#include "aug/version.hpp"
+#include "cli_parse.hpp"
+#include "csv_writer.hpp"
+#include "scenario_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace aug;
+
+namespace {
+
+constexpr int kExitRunFailed = 1;
+
+/// Folders searched for a scenario NAME, in order.
+std::vector<fs::path> scenario_dirs(const char* argv0) {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("AUG_SCENARIO_PATH")) dirs.emplace_back(env);
+  dirs.emplace_back(AUG_SOURCE_SCENARIO_DIR);
+  std::error_code ec;
+  const fs::path exe = fs::canonical(fs::path(argv0), ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "aug" / "scenarios");
+  dirs.emplace_back(AUG_INSTALL_SCENARIO_DIR);
+  return dirs;
+}
+
+std::optional<fs::path> find_scenario(const std::string& arg, const std::vector<fs::path>& dirs) {
+  const bool is_path = arg.find('/') != std::string::npos ||
+                       (arg.size() > 5 && arg.compare(arg.size() - 5, 5, ".toml") == 0);
+  if (is_path) return fs::exists(arg) ? std::optional<fs::path>(arg) : std::nullopt;
+  for (const auto& d : dirs) {
+    const fs::path p = d / (arg + ".toml");
+    if (fs::exists(p)) return p;
+  }
+  return std::nullopt;
+}
+
+std::map<std::string, fs::path> list_scenarios(const std::vector<fs::path>& dirs) {
+  std::map<std::string, fs::path> found;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(d, ec)) {
+      if (e.path().extension() == ".toml") found.emplace(e.path().stem().string(), e.path());
+    }
+  }
+  return found;
+}
+
+/// Checks that DIR exists (creating it) and accepts files, before any simulation runs.
+void check_output_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw std::runtime_error("output folder " + dir.string() +
+                             " cannot be created: " + (ec ? ec.message() : "not a directory"));
+  const fs::path probe = dir / ".aug_sim_write_test";
+  {
+    std::FILE* f = std::fopen(probe.c_str(), "wb");
+    if (!f) throw std::runtime_error("output folder " + dir.string() + " is not writable");
+    std::fclose(f);
+  }
+  fs::remove(probe, ec);
+}
+
+struct RunRecord {
+  std::string scenario, controller, integrator, mode;
+  sim::RunResult result;
+  sim::Metrics metrics;
+};
+
+std::string status_text(const sim::RunResult& r) {
+  return r.status == sim::RunStatus::ok ? "ok" : r.reason;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s)
+    q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string metrics_csv(const std::vector<RunRecord>& runs) {
+  std::string out =
+      "scenario,controller,integrator,mode,status,t_end,first_exit_time,theta_settling_time,"
+      "theta_sse,m_em_settling_time,m_em_sse,s1_band,s2_band,iae_theta,w1_total_variation,"
+      "u_b_total_variation\n";
+  for (const auto& r : runs) {
+    out += csv_field(r.scenario) + "," + r.controller + "," + r.integrator + "," + r.mode + "," +
+           csv_field(status_text(r.result));
+    const sim::Metrics& m = r.metrics;
+    for (double v : {r.result.t_end, r.result.first_exit_time, m.theta_settling_time, m.theta_sse,
+                     m.m_em_settling_time, m.m_em_sse, m.s1_band, m.s2_band, m.iae_theta,
+                     m.w1_total_variation, m.u_b_total_variation}) {
+      out += ',';
+      apps::append_number(out, v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void print_table(const std::vector<RunRecord>& runs) {
+  std::printf("%-20s %-6s %-5s %8s %9s %10s %9s %10s %10s %10s %10s  %s\n", "scenario", "ctrl",
+              "integ", "t_end[s]", "th_ts[s]", "th_sse[deg]", "mem_ts[s]", "mem_sse[kg]", "s1_band",
+              "s2_band", "TV(w1)", "status");
+  const double deg = 180.0 / 3.14159265358979323846;
+  for (const auto& r : runs) {
+    const sim::Metrics& m = r.metrics;
+    std::printf("%-20s %-6s %-5s %8.3f %9.3f %10.4g %9.3f %10.3g %10.3g %10.3g %10.4g  %s\n",
+                r.scenario.c_str(), r.controller.c_str(), r.integrator.c_str(), r.result.t_end,
+                m.theta_settling_time, m.theta_sse * deg, m.m_em_settling_time, m.m_em_sse,
+                m.s1_band, m.s2_band, m.w1_total_variation, status_text(r.result).c_str());
+  }
+}
+
+RunRecord run_one(const sim::Scenario& sc, const sim::ControllerSpec& spec,
+                  std::vector<sim::TraceRow>& rows) {
+  RunRecord rec;
+  rec.scenario = sc.name;
+  rec.controller = spec.name;
+  rec.integrator = sc.integrator == sim::Integrator::cvode ? "cvode" : "rk4";
+  rec.mode = sc.loop.mode == sim::Mode::continuous ? "continuous" : "sampled";
+
+  const auto x0 = compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed).value();
+  const auto xr = compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed).value();
+  control::GliderReference<double> ref;
+  ref.pitch.theta_d = xr.theta;
+  ref.buoyancy.m_b_d = xr.m_b;
+
+  auto loop = value_or_throw(control::SingleLoopController<double>::create(spec.params));
+  rows.clear();
+  rows.reserve(std::size_t(sc.loop.duration / sc.loop.sample_time) + 2);
+  auto record = [&](const sim::TraceRow& r) { rows.push_back(r); };
+  if (sc.integrator == sim::Integrator::cvode) {
+    sim::CvodePlantIntegrator cvode(sc.cvode);
+    throw_if_error(cvode.status());
+    rec.result = sim::simulate(sc.plant, loop, x0.state(), ref, sc.loop, cvode, record);
+  } else {
+    rec.result = sim::simulate(sc.plant, loop, x0.state(), ref, sc.loop,
+                               sim::Rk4PlantIntegrator{sc.loop.rk4_substeps}, record);
+  }
+  rec.metrics = sim::compute_metrics(rows);
+  return rec;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Closed-loop simulation of the glider's sliding-mode pitch and buoyancy control.\n"
+      "Writes DIR/<scenario>_<controller>.csv (one row per control sample) and DIR/metrics.csv.\n"
+      "Exit 0 when every run completes, 1 when a run fails or leaves the envelope, 2 on usage\n"
+      "errors (bad option, unknown scenario, malformed scenario file, unwritable DIR)."};
+  std::vector<std::string> scenarios;
+  std::string controller = "all", mode, integrator, out_dir = "out";
+  std::optional<double> sample_time, duration;
+  int thin = 1;
+  bool list = false, continue_past = false;
+  app.add_option("--scenario", scenarios,
+                 "scenario NAME (looked up in data/scenarios) or PATH to a .toml file; repeat "
+                 "for several, or 'all' for every shipped scenario");
+  app.add_option("--controller", controller,
+                 "controller of the scenario file to run: stw, vgstw (or another name the file "
+                 "defines), or all")
+      ->capture_default_str();
+  app.add_option("--mode", mode, "sampled (ZOH, default of the shipped files) or continuous")
+      ->check(CLI::IsMember({"sampled", "continuous"}));
+  app.add_option("--integrator", integrator, "plant integrator: rk4 or cvode (default: the file's)")
+      ->check(CLI::IsMember({"rk4", "cvode"}));
+  app.add_option("--sample-time", sample_time, "control sample time Ts [s] (default: the file's)");
+  app.add_option("--duration", duration, "simulated time [s] (default: the file's)");
+  app.add_option("--out", out_dir, "output folder DIR")->capture_default_str();
+  app.add_option("--thin", thin, "write every N-th row of the traces (metrics use all rows)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_flag("--continue-past-envelope", continue_past,
+               "keep integrating after the first envelope exit until the state is no longer "
+               "finite (the first exit is still reported)");
+  app.add_flag("--list", list, "list the scenarios found and exit");
+  app.set_version_flag("--version", AUG_VERSION_STRING);
+  if (const auto rc = apps::parse_command_line(app, argc, argv)) return *rc;
+
+  const auto dirs = scenario_dirs(argv[0]);
+  if (list) {
+    for (const auto& [name, path] : list_scenarios(dirs)) {
+      std::string desc;
+      try {
+        desc = apps::read_scenario_file(path).description;
+      } catch (const std::exception& e) {
+        desc = std::string("(invalid: ") + e.what() + ")";
+      }
+      std::printf("%-22s %s\n    %s\n", name.c_str(), path.c_str(), desc.c_str());
+    }
+    return 0;
+  }
+  if (scenarios.empty()) {
+    std::cerr << "aug_sim: --scenario is required (try --list)\n" << app.help();
+    return apps::kExitUsage;
+  }
+  if (std::find(scenarios.begin(), scenarios.end(), "all") != scenarios.end()) {
+    scenarios.clear();
+    for (const auto& entry : list_scenarios({dirs.begin(), dirs.end()}))
+      scenarios.push_back(entry.first);
+  }
+
+  // Everything that can be refused is checked before the first simulation runs.
+  std::vector<sim::Scenario> loaded;
+  try {
+    for (const auto& name : scenarios) {
+      const auto path = find_scenario(name, dirs);
+      if (!path) {
+        std::string known;
+        for (const auto& entry : list_scenarios(dirs))
+          known += " " + entry.first;
+        std::cerr << "aug_sim: unknown scenario '" << name << "' (known:" << known
+                  << "; or give a path to a .toml file)\n";
+        return apps::kExitUsage;
+      }
+      sim::Scenario sc = apps::read_scenario_file(*path);
+      if (!mode.empty())
+        sc.loop.mode = mode == "continuous" ? sim::Mode::continuous : sim::Mode::sampled;
+      if (!integrator.empty())
+        sc.integrator = integrator == "cvode" ? sim::Integrator::cvode : sim::Integrator::rk4;
+      if (sample_time) sc.loop.sample_time = *sample_time;
+      if (duration) sc.loop.duration = *duration;
+      sc.loop.continue_past_envelope = continue_past;
+      if (const Status st = sc.loop.validate(); !st)
+        throw std::invalid_argument(to_message(st.error()));
+      if (sc.loop.mode == sim::Mode::continuous && sc.integrator == sim::Integrator::cvode)
+        throw std::invalid_argument(
+            "continuous mode needs --integrator rk4: CVODE must not integrate sign() (use "
+            "sampled mode with cvode)");
+      if (controller != "all") {
+        auto& cs = sc.controllers;
+        cs.erase(std::remove_if(cs.begin(), cs.end(),
+                                [&](const sim::ControllerSpec& c) { return c.name != controller; }),
+                 cs.end());
+        if (cs.empty())
+          throw std::invalid_argument("scenario '" + sc.name + "' has no controller '" +
+                                      controller + "'");
+      }
+      loaded.push_back(std::move(sc));
+    }
+    check_output_dir(out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "aug_sim: " << e.what() << "\n";
+    return apps::kExitUsage;
+  }
+
+  std::vector<RunRecord> runs;
+  std::vector<sim::TraceRow> rows;
+  try {
+    for (const auto& sc : loaded) {
+      for (const auto& spec : sc.controllers) {
+        runs.push_back(run_one(sc, spec, rows));
+        const fs::path csv = fs::path(out_dir) / (sc.name + "_" + spec.name + ".csv");
+        apps::write_file_atomically(csv, apps::trace_csv(rows, thin));
+      }
+    }
+    apps::write_file_atomically(fs::path(out_dir) / "metrics.csv", metrics_csv(runs));
+  } catch (const std::exception& e) {
+    std::cerr << "aug_sim: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  print_table(runs);
+  std::printf("traces and metrics.csv written to %s\n", out_dir.c_str());
+  const bool all_ok = std::all_of(runs.begin(), runs.end(), [](const RunRecord& r) {
+    return r.result.status == sim::RunStatus::ok;
+  });
+  return all_ok ? 0 : kExitRunFailed;
+}

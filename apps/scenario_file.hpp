@@ -1,0 +1,352 @@
+#pragma once
+// Reading a scenario from a TOML file (format: README "Scenario files"). Every key is checked:
+// a malformed file, an unknown key, or a value of the wrong type or range throws ScenarioError
+// with the file, the key (and its line) and the problem.
+
+#include <toml++/toml.h>
+#include <filesystem>
+#include <initializer_list>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "aug/core/error_message.hpp"
+#include "aug/sim/scenario.hpp"
+
+namespace aug::apps {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// One TOML table with the keys it may hold; reports anything else as unknown.
+class Section {
+ public:
+  Section(const toml::table& table, std::string path, std::string file)
+      : table_(table), path_(std::move(path)), file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    std::string where = file_ + ": ";
+    const toml::node* n = key.empty() ? nullptr : table_.get(key);
+    const std::string full = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
+    if (!full.empty()) where += "key '" + full + "'";
+    if (n && n->source().begin.line > 0)
+      where += " (line " + std::to_string(n->source().begin.line) + ")";
+    throw ScenarioError(where + ": " + problem);
+  }
+
+  bool has(const char* key) const { return table_.contains(key); }
+
+  double number(const char* key, double fallback, bool required = false) {
+    const toml::node* n = use(key);
+    if (!n) {
+      if (required) fail(key, "missing (a number is required)");
+      return fallback;
+    }
+    if (!n->is_number()) fail(key, std::string("expected a number, got ") + type_name(*n));
+    const double v = n->value<double>().value();
+    if (!std::isfinite(v)) fail(key, "must be finite");
+    return v;
+  }
+
+  double positive(const char* key, double fallback, bool required = false) {
+    const double v = number(key, fallback, required);
+    if (!(v > 0)) fail(key, "must be > 0, got " + std::to_string(v));
+    return v;
+  }
+
+  bool flag(const char* key, bool fallback) {
+    const toml::node* n = use(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) fail(key, std::string("expected true or false, got ") + type_name(*n));
+    return n->value<bool>().value();
+  }
+
+  std::string text(const char* key, const std::string& fallback) {
+    const toml::node* n = use(key);
+    if (!n) return fallback;
+    if (!n->is_string()) fail(key, std::string("expected a string, got ") + type_name(*n));
+    return n->value<std::string>().value();
+  }
+
+  std::string choice(const char* key, const std::string& fallback,
+                     std::initializer_list<const char*> allowed) {
+    const std::string v = text(key, fallback);
+    std::string list;
+    for (const char* a : allowed) {
+      if (v == a) return v;
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    fail(key, "'" + v + "' is not one of: " + list);
+  }
+
+  /// A sub-table, or nullptr when absent.
+  const toml::table* table(const char* key) {
+    const toml::node* n = use(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(key, std::string("expected a table, got ") + type_name(*n));
+    return n->as_table();
+  }
+
+  Section section(const char* key) {
+    static const toml::table empty;
+    const toml::table* t = table(key);
+    return Section(t ? *t : empty, path_.empty() ? key : path_ + "." + key, file_);
+  }
+
+  const toml::array* array_of_tables(const char* key) {
+    const toml::node* n = use(key);
+    if (!n) return nullptr;
+    if (!n->is_array_of_tables())
+      fail(key, "expected an array of tables ([[" + std::string(key) + "]])");
+    return n->as_array();
+  }
+
+  /// Throws for any key that no reader asked for.
+  void done() const {
+    for (auto&& [k, v] : table_) {
+      const std::string key(k.str());
+      if (!used_.count(key)) fail(key, "unknown key");
+    }
+  }
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  const toml::node* use(const char* key) {
+    used_.insert(key);
+    return table_.get(key);
+  }
+  static const char* type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a number";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::table:
+        return "a table";
+      case toml::node_type::array:
+        return "an array";
+      default:
+        return "a date/time";
+    }
+  }
+
+  const toml::table& table_;
+  std::string path_, file_;
+  std::set<std::string> used_;
+};
+
+inline control::Discretisation read_discretisation(Section& s) {
+  return s.choice("discretisation", "explicit", {"explicit", "implicit"}) == "implicit"
+             ? control::Discretisation::implicit
+             : control::Discretisation::explicit_euler;
+}
+
+/// One channel's algorithm: [controllers.<name>.pitch] or [controllers.<name>.buoyancy].
+inline control::AlgorithmParams<double> read_algorithm(Section s, control::Algorithm kind,
+                                                       control::Discretisation disc) {
+  control::AlgorithmParams<double> a;
+  a.kind = kind;
+  const double z_max = s.positive("z_max", std::numeric_limits<double>::infinity());
+  switch (kind) {
+    case control::Algorithm::stw:
+      a.stw.k1 = s.positive("k1", 0, true);
+      a.stw.k2 = s.positive("k2", 0, true);
+      a.stw.discretisation = disc;
+      a.stw.limits.z_max = z_max;
+      break;
+    case control::Algorithm::generalized:
+      a.generalized.k1 = s.positive("k1", 0, true);
+      a.generalized.k2 = s.positive("k2", 0, true);
+      a.generalized.k3 = s.number("k3", 0);
+      if (a.generalized.k3 < 0) s.fail("k3", "must be >= 0");
+      a.generalized.discretisation = disc;
+      a.generalized.limits.z_max = z_max;
+      break;
+    case control::Algorithm::variable_gain:
+      a.variable_gain.beta = s.positive("beta", 0, true);
+      a.variable_gain.epsilon = s.positive("epsilon", 0, true);
+      a.variable_gain.delta = s.positive("delta", 0, true);
+      a.variable_gain.k3 = s.number("k3", 0);
+      a.variable_gain.bounds.g1 = s.number("g1", 0);
+      a.variable_gain.bounds.g2 = s.number("g2", 0);
+      a.variable_gain.discretisation = disc;
+      a.variable_gain.limits.z_max = z_max;
+      break;
+  }
+  const Status st = a.validate();
+  if (!st) s.fail(st.error().field, to_message(st.error()));
+  s.done();
+  return a;
+}
+
+inline sim::ControllerSpec read_controller(Section s, const std::string& name,
+                                           const GliderParameters<double>& nominal, double w1_max,
+                                           double u_b_max) {
+  sim::ControllerSpec c;
+  c.name = name;
+  const std::string alg = s.choice("algorithm", "", {"stw", "generalized", "variable_gain"});
+  const control::Algorithm kind = alg == "stw"           ? control::Algorithm::stw
+                                  : alg == "generalized" ? control::Algorithm::generalized
+                                                         : control::Algorithm::variable_gain;
+  const control::Discretisation disc = read_discretisation(s);
+  auto& pitch = c.params.pitch;
+  pitch.c1 = s.positive("c1", 0, true);
+  pitch.input_gain =
+      s.choice("input_gain", "unnormalised", {"unnormalised", "normalised"}) == "normalised"
+          ? control::InputGain::normalised
+          : control::InputGain::unnormalised;
+  const bool known = s.flag("known_disturbance", false);
+  pitch.known_disturbance = known;
+  pitch.nominal = nominal;
+  pitch.w1_max = w1_max;
+  pitch.algorithm = read_algorithm(s.section("pitch"), kind, disc);
+  auto& buoy = c.params.buoyancy;
+  buoy.known_disturbance = known;
+  buoy.u_b_max = u_b_max;
+  buoy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc);
+  const Status st = c.params.validate();
+  if (!st) s.fail(st.error().field, to_message(st.error()));
+  s.done();
+  return c;
+}
+
+inline sim::GlideSpec read_glide(Section s, const GliderParameters<double>& plant) {
+  sim::GlideSpec g;
+  g.glide_angle = s.number("glide_angle", 0, true) * kDeg;
+  g.speed = s.positive("speed", 0.3);
+  const auto trim = compute_trim(plant, g.glide_angle, g.speed);
+  if (!trim) {
+    const Error& e = trim.error();
+    std::string why = e.reason;
+    if (e.has_limit && std::string(e.field) == "xi_d")
+      why += "; the shallowest feasible glide angle is " + std::to_string(e.limit / kDeg) + " deg";
+    s.fail(std::string(e.field) == "V_d" ? "speed" : "glide_angle", "no steady glide: " + why);
+  }
+  s.done();
+  return g;
+}
+
+}  // namespace detail
+
+/// Reads and checks a scenario file. The scenario's name is the file's stem.
+inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  toml::table root;
+  try {
+    root = toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(file + ": line " + std::to_string(e.source().begin.line) +
+                        ": malformed TOML: " + std::string(e.description()));
+  }
+  detail::Section top(root, "", file);
+  sim::Scenario sc;
+  sc.name = path.stem().string();
+  sc.description = top.text("description", "");
+  auto& loop = sc.loop;
+  loop.duration = top.positive("duration", 60.0);
+  loop.sample_time = top.positive("sample_time", 1e-3);
+  loop.mode = top.choice("mode", "sampled", {"sampled", "continuous"}) == "continuous"
+                  ? sim::Mode::continuous
+                  : sim::Mode::sampled;
+  sc.integrator = top.choice("integrator", "rk4", {"rk4", "cvode"}) == "cvode"
+                      ? sim::Integrator::cvode
+                      : sim::Integrator::rk4;
+  const double substeps = top.number("rk4_substeps", 1);
+  if (!(substeps >= 1 && substeps <= 1e6 && substeps == std::floor(substeps)))
+    top.fail("rk4_substeps", "must be a whole number >= 1");
+  loop.rk4_substeps = int(substeps);
+
+  {
+    auto p = top.section("plant");
+    sc.plant.r_p3 = p.number("r_p3", sc.plant.r_p3);
+    sc.plant.g = p.number("g", sc.plant.g);
+    sc.plant.m_f1 = p.number("m_f1", sc.plant.m_f1);
+    const Status st = sc.plant.validate();
+    if (!st) p.fail(st.error().field, to_message(st.error()));
+    p.done();
+  }
+  sc.initial = detail::read_glide(top.section("initial"), sc.plant);
+  sc.reference = detail::read_glide(top.section("reference"), sc.plant);
+  {
+    auto d = top.section("disturbance");
+    loop.disturbance.a1 = d.number("a1", 0);
+    loop.disturbance.a2 = d.number("a2", 0);
+    loop.disturbance.omega = d.number("omega", loop.disturbance.omega);
+    d.done();
+  }
+  if (const toml::array* events = top.array_of_tables("events")) {
+    int i = 0;
+    for (const auto& node : *events) {
+      detail::Section e(*node.as_table(), "events[" + std::to_string(i++) + "]", file);
+      sim::ParameterEvent ev;
+      ev.t = e.number("t", 0, true);
+      if (ev.t < 0) e.fail("t", "must be >= 0");
+      ev.hydro_factor = e.positive("hydro_factor", 1, true);
+      e.done();
+      loop.events.push_back(ev);
+    }
+  }
+  {
+    auto e = top.section("envelope");
+    loop.envelope.v1_min = e.number("v1_min", loop.envelope.v1_min);
+    loop.envelope.alpha_max =
+        e.positive("alpha_max_deg", loop.envelope.alpha_max / detail::kDeg) * detail::kDeg;
+    loop.envelope.r_p1_max = e.positive("r_p1_max", loop.envelope.r_p1_max);
+    e.done();
+  }
+  double w1_max = std::numeric_limits<double>::infinity();
+  double u_b_max = std::numeric_limits<double>::infinity();
+  {
+    auto a = top.section("actuators");
+    w1_max = a.positive("w1_max", w1_max);
+    u_b_max = a.positive("u_b_max", u_b_max);
+    a.done();
+  }
+  {
+    auto c = top.section("cvode");
+    sc.cvode.method = c.choice("method", "bdf", {"bdf", "adams"}) == "adams"
+                          ? sim::CvodeMethod::adams
+                          : sim::CvodeMethod::bdf;
+    sc.cvode.rtol = c.positive("rtol", sc.cvode.rtol);
+    sc.cvode.atol = c.positive("atol", sc.cvode.atol);
+    sc.cvode.max_steps = long(c.positive("max_steps", double(sc.cvode.max_steps)));
+    sc.cvode.max_step = c.number("max_step", sc.cvode.max_step);
+    const Status st = sim::validate(sc.cvode);
+    if (!st) c.fail(st.error().field, to_message(st.error()));
+    c.done();
+  }
+  {
+    auto cs = top.section("controllers");
+    const toml::table* t = root["controllers"].as_table();
+    if (!t || t->empty()) top.fail("controllers", "at least one controller table is required");
+    std::vector<std::string> names;
+    for (auto&& [k, v] : *t)
+      names.emplace_back(k.str());
+    for (const auto& name : names) {
+      if (name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
+        cs.fail(name, "controller names use a-z, 0-9, '_' and '-' only");
+      sc.controllers.push_back(
+          detail::read_controller(cs.section(name.c_str()), name, sc.plant, w1_max, u_b_max));
+    }
+    cs.done();
+  }
+  const Status st = loop.validate();
+  if (!st) top.fail(st.error().field, to_message(st.error()));
+  top.done();
+  return sc;
+}
+
+}  // namespace aug::apps

@@ -1,0 +1,34 @@
+#pragma once
+// The paper's matched disturbances (Results section), part of the simulated world, never of the
+// controller: delta1 = a1 theta sin(omega t) adds to w1 [m/s^2], delta2 = a2 m_b sin(omega t)
+// adds to u_b [kg/s]. The paper's scenario: a1 = 5 1/s^2 per rad, a2 = 0.1 1/s, omega = pi rad/s.
+
+#include <cmath>
+
+#include "aug/model/state.hpp"
+
+namespace aug::sim {
+
+struct Disturbance {
+  double a1 = 0.0;                        ///< delta1 amplitude per rad of pitch [m/s^2/rad]
+  double a2 = 0.0;                        ///< delta2 amplitude per kg of ballast [1/s]
+  double omega = 3.14159265358979323846;  ///< angular frequency [rad/s]
+
+  double delta1(double t, const GliderState<double>& x) const noexcept {
+    return a1 * x[state::theta] * std::sin(omega * t);
+  }
+  double delta2(double t, const GliderState<double>& x) const noexcept {
+    return a2 * x[state::m_b] * std::sin(omega * t);
+  }
+  GliderInput<double> input(double t, const GliderState<double>& x) const noexcept {
+    return GliderInput<double>(delta1(t, x), delta2(t, x));
+  }
+};
+
+/// At time t the plant's hydrodynamic coefficients become `hydro_factor` times the nominal ones.
+struct ParameterEvent {
+  double t = 0.0;             ///< [s]
+  double hydro_factor = 1.0;  ///< multiplies every coefficient of the nominal plant
+};
+
+}  // namespace aug::sim

@@ -1,0 +1,59 @@
+#pragma once
+// The region where the model is valid. A run that leaves it is stopped (or, on request, flagged
+// and continued) with the time and the reason, instead of writing garbage.
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "aug/model/glider.hpp"
+
+namespace aug::sim {
+
+struct EnvelopeLimits {
+  double v1_min = 0.0;  ///< the hull must move forward: v1 > v1_min [m/s]
+  /// |alpha| bound [rad]: the linear lift / quadratic drag polar is not valid beyond it.
+  double alpha_max = 0.35;
+  double r_p1_max = std::numeric_limits<double>::infinity();  ///< moving-mass rail |r_p1| [m]
+
+  Status validate() const noexcept {
+    if (!std::isfinite(v1_min)) return Error{"v1_min", "must be finite", v1_min};
+    if (!(alpha_max > 0)) return Error{"alpha_max", "must be > 0", alpha_max};
+    if (!(r_p1_max > 0)) return Error{"r_p1_max", "must be > 0 (inf: no rail)", r_p1_max};
+    return Ok{};
+  }
+};
+
+/// Why a state is outside the envelope; empty reason = inside.
+struct EnvelopeCheck {
+  bool inside = true;
+  char reason[96] = {};
+};
+
+inline EnvelopeCheck check_envelope(const EnvelopeLimits& lim,
+                                    const GliderState<double>& x) noexcept {
+  EnvelopeCheck c;
+  for (int i = 0; i < state::size; ++i) {
+    if (!std::isfinite(x[i])) {
+      c.inside = false;
+      std::snprintf(c.reason, sizeof c.reason, "non-finite state (x[%d])", i);
+      return c;
+    }
+  }
+  const double v1 = x[state::v1], alpha = GliderModel<double>::alpha(x), r_p1 = x[state::r_p1];
+  if (!(v1 > lim.v1_min)) {
+    c.inside = false;
+    std::snprintf(c.reason, sizeof c.reason, "v1 = %.4g m/s <= %g", v1, lim.v1_min);
+  } else if (!(std::abs(alpha) <= lim.alpha_max)) {
+    c.inside = false;
+    std::snprintf(c.reason, sizeof c.reason, "|alpha| = %.4g rad > %g", std::abs(alpha),
+                  lim.alpha_max);
+  } else if (!(std::abs(r_p1) <= lim.r_p1_max)) {
+    c.inside = false;
+    std::snprintf(c.reason, sizeof c.reason, "|r_p1| = %.4g m beyond the rail %g", std::abs(r_p1),
+                  lim.r_p1_max);
+  }
+  return c;
+}
+
+}  // namespace aug::sim
