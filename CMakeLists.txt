@@ -30,8 +30,11 @@ target_compile_features(aug INTERFACE cxx_std_17)
 add_library(aug_project_options INTERFACE)
 target_compile_options(aug_project_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)
 if(AUG_SANITIZE)
+  # GCC 12's -fsanitize=address makes -Wmaybe-uninitialized fire inside libstdc++ <regex>
+  # (used by Catch2); keep it a warning there.
   target_compile_options(aug_project_options INTERFACE -fsanitize=address,undefined
-                                                       -fno-sanitize-recover=all -fno-omit-frame-pointer)
+                                                       -fno-sanitize-recover=all -fno-omit-frame-pointer
+                                                       -Wno-error=maybe-uninitialized)
   target_link_options(aug_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 

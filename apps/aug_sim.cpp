@@ -75,7 +75,7 @@ void check_output_dir(const fs::path& dir) {
 }
 
 struct RunRecord {
-  std::string scenario, controller, integrator, mode;
+  std::string scenario, structure, controller, integrator, mode;
   sim::RunResult result;
   sim::Metrics metrics;
 };
@@ -94,12 +94,13 @@ std::string csv_field(const std::string& s) {
 
 std::string metrics_csv(const std::vector<RunRecord>& runs) {
   std::string out =
-      "scenario,controller,integrator,mode,status,t_end,first_exit_time,theta_settling_time,"
+      "scenario,structure,controller,integrator,mode,status,t_end,first_exit_time,theta_settling_"
+      "time,"
       "theta_sse,m_em_settling_time,m_em_sse,s1_band,s2_band,iae_theta,w1_total_variation,"
       "u_b_total_variation\n";
   for (const auto& r : runs) {
-    out += csv_field(r.scenario) + "," + r.controller + "," + r.integrator + "," + r.mode + "," +
-           csv_field(status_text(r.result));
+    out += csv_field(r.scenario) + "," + r.structure + "," + r.controller + "," + r.integrator +
+           "," + r.mode + "," + csv_field(status_text(r.result));
     const sim::Metrics& m = r.metrics;
     for (double v : {r.result.t_end, r.result.first_exit_time, m.theta_settling_time, m.theta_sse,
                      m.m_em_settling_time, m.m_em_sse, m.s1_band, m.s2_band, m.iae_theta,
@@ -113,24 +114,26 @@ std::string metrics_csv(const std::vector<RunRecord>& runs) {
 }
 
 void print_table(const std::vector<RunRecord>& runs) {
-  std::printf("%-20s %-6s %-5s %8s %9s %10s %9s %10s %10s %10s %10s  %s\n", "scenario", "ctrl",
-              "integ", "t_end[s]", "th_ts[s]", "th_sse[deg]", "mem_ts[s]", "mem_sse[kg]", "s1_band",
-              "s2_band", "TV(w1)", "status");
+  std::printf("%-20s %-7s %-6s %-5s %8s %9s %10s %9s %10s %10s %10s %10s  %s\n", "scenario",
+              "struct", "ctrl", "integ", "t_end[s]", "th_ts[s]", "th_sse[deg]", "mem_ts[s]",
+              "mem_sse[kg]", "s1_band", "s2_band", "TV(w1)", "status");
   const double deg = 180.0 / 3.14159265358979323846;
   for (const auto& r : runs) {
     const sim::Metrics& m = r.metrics;
-    std::printf("%-20s %-6s %-5s %8.3f %9.3f %10.4g %9.3f %10.3g %10.3g %10.3g %10.4g  %s\n",
-                r.scenario.c_str(), r.controller.c_str(), r.integrator.c_str(), r.result.t_end,
-                m.theta_settling_time, m.theta_sse * deg, m.m_em_settling_time, m.m_em_sse,
-                m.s1_band, m.s2_band, m.w1_total_variation, status_text(r.result).c_str());
+    std::printf("%-20s %-7s %-6s %-5s %8.3f %9.3f %10.4g %9.3f %10.3g %10.3g %10.3g %10.4g  %s\n",
+                r.scenario.c_str(), r.structure.c_str(), r.controller.c_str(), r.integrator.c_str(),
+                r.result.t_end, m.theta_settling_time, m.theta_sse * deg, m.m_em_settling_time,
+                m.m_em_sse, m.s1_band, m.s2_band, m.w1_total_variation,
+                status_text(r.result).c_str());
   }
 }
 
-RunRecord run_one(const sim::Scenario& sc, const sim::ControllerSpec& spec,
-                  std::vector<sim::TraceRow>& rows) {
+/// One closed-loop run of `loop` in scenario `sc`; the trace goes to `rows`.
+template <class Loop>
+RunRecord run_one(const sim::Scenario& sc, Loop& loop, std::vector<sim::TraceRow>& rows) {
   RunRecord rec;
   rec.scenario = sc.name;
-  rec.controller = spec.name;
+  rec.structure = sc.structure == sim::Structure::paper ? "paper" : "cascade";
   rec.integrator = sc.integrator == sim::Integrator::cvode ? "cvode" : "rk4";
   rec.mode = sc.loop.mode == sim::Mode::continuous ? "continuous" : "sampled";
 
@@ -140,7 +143,6 @@ RunRecord run_one(const sim::Scenario& sc, const sim::ControllerSpec& spec,
   ref.pitch.theta_d = xr.theta;
   ref.buoyancy.m_b_d = xr.m_b;
 
-  auto loop = value_or_throw(control::SingleLoopController<double>::create(spec.params));
   rows.clear();
   rows.reserve(std::size_t(sc.loop.duration / sc.loop.sample_time) + 2);
   auto record = [&](const sim::TraceRow& r) { rows.push_back(r); };
@@ -156,6 +158,28 @@ RunRecord run_one(const sim::Scenario& sc, const sim::ControllerSpec& spec,
   return rec;
 }
 
+/// Every selected controller of the scenario's structure, each trace written when complete.
+void run_scenario(const sim::Scenario& sc, const fs::path& out_dir, int thin,
+                  std::vector<RunRecord>& runs, std::vector<sim::TraceRow>& rows) {
+  auto finish = [&](const std::string& name, RunRecord rec) {
+    rec.controller = name;
+    runs.push_back(std::move(rec));
+    apps::write_file_atomically(out_dir / (sc.name + "_" + name + ".csv"),
+                                apps::trace_csv(rows, thin));
+  };
+  if (sc.structure == sim::Structure::paper) {
+    for (const auto& spec : sc.controllers) {
+      auto loop = value_or_throw(control::SingleLoopController<double>::create(spec.params));
+      finish(spec.name, run_one(sc, loop, rows));
+    }
+  } else {
+    for (const auto& spec : sc.cascades) {
+      auto loop = value_or_throw(control::CascadeController<double>::create(spec.params));
+      finish(spec.name, run_one(sc, loop, rows));
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -165,7 +189,7 @@ int main(int argc, char** argv) {
       "Exit 0 when every run completes, 1 when a run fails or leaves the envelope, 2 on usage\n"
       "errors (bad option, unknown scenario, malformed scenario file, unwritable DIR)."};
   std::vector<std::string> scenarios;
-  std::string controller = "all", mode, integrator, out_dir = "out";
+  std::string controller = "all", mode, integrator, structure, out_dir = "out";
   std::optional<double> sample_time, duration;
   int thin = 1;
   bool list = false, continue_past = false;
@@ -176,6 +200,12 @@ int main(int argc, char** argv) {
                  "controller of the scenario file to run: stw, vgstw (or another name the file "
                  "defines), or all")
       ->capture_default_str();
+  app.add_option(
+         "--structure", structure,
+         "cascade (pitch loop commands the mass position; [cascade.*] gains) or paper "
+         "(the paper's single-loop law, sign corrected; [controllers.*] gains); default: the "
+         "file's 'structure', cascade when absent")
+      ->check(CLI::IsMember({"cascade", "paper"}));
   app.add_option("--mode", mode, "sampled (ZOH, default of the shipped files) or continuous")
       ->check(CLI::IsMember({"sampled", "continuous"}));
   app.add_option("--integrator", integrator, "plant integrator: rk4 or cvode (default: the file's)")
@@ -243,14 +273,21 @@ int main(int argc, char** argv) {
         throw std::invalid_argument(
             "continuous mode needs --integrator rk4: CVODE must not integrate sign() (use "
             "sampled mode with cvode)");
+      if (!structure.empty())
+        sc.structure = structure == "paper" ? sim::Structure::paper : sim::Structure::cascade;
+      const std::string structure_name =
+          sc.structure == sim::Structure::paper ? "paper" : "cascade";
+      if (sc.structure == sim::Structure::cascade && sc.cascades.empty())
+        throw std::invalid_argument("scenario '" + sc.name + "' has no [cascade.*] controllers");
       if (controller != "all") {
+        const auto other = [&](const auto& c) { return c.name != controller; };
         auto& cs = sc.controllers;
-        cs.erase(std::remove_if(cs.begin(), cs.end(),
-                                [&](const sim::ControllerSpec& c) { return c.name != controller; }),
-                 cs.end());
-        if (cs.empty())
+        auto& cc = sc.cascades;
+        cs.erase(std::remove_if(cs.begin(), cs.end(), other), cs.end());
+        cc.erase(std::remove_if(cc.begin(), cc.end(), other), cc.end());
+        if (sc.structure == sim::Structure::paper ? cs.empty() : cc.empty())
           throw std::invalid_argument("scenario '" + sc.name + "' has no controller '" +
-                                      controller + "'");
+                                      controller + "' for structure " + structure_name);
       }
       loaded.push_back(std::move(sc));
     }
@@ -263,13 +300,8 @@ int main(int argc, char** argv) {
   std::vector<RunRecord> runs;
   std::vector<sim::TraceRow> rows;
   try {
-    for (const auto& sc : loaded) {
-      for (const auto& spec : sc.controllers) {
-        runs.push_back(run_one(sc, spec, rows));
-        const fs::path csv = fs::path(out_dir) / (sc.name + "_" + spec.name + ".csv");
-        apps::write_file_atomically(csv, apps::trace_csv(rows, thin));
-      }
-    }
+    for (const auto& sc : loaded)
+      run_scenario(sc, out_dir, thin, runs, rows);
     apps::write_file_atomically(fs::path(out_dir) / "metrics.csv", metrics_csv(runs));
   } catch (const std::exception& e) {
     std::cerr << "aug_sim: " << e.what() << "\n";

@@ -192,32 +192,72 @@ inline control::AlgorithmParams<double> read_algorithm(Section s, control::Algor
   return a;
 }
 
+inline control::InputGain read_input_gain(Section& s) {
+  return s.choice("input_gain", "unnormalised", {"unnormalised", "normalised"}) == "normalised"
+             ? control::InputGain::normalised
+             : control::InputGain::unnormalised;
+}
+
+inline control::Algorithm read_kind(Section& s) {
+  const std::string alg = s.choice("algorithm", "", {"stw", "generalized", "variable_gain"});
+  return alg == "stw"           ? control::Algorithm::stw
+         : alg == "generalized" ? control::Algorithm::generalized
+                                : control::Algorithm::variable_gain;
+}
+
+/// Actuator limits of [actuators] (used by the cascade; the paper's law runs without limits).
+struct Actuators {
+  double r_p1_max = 0.1, r_p1_dot_max = 0.05, w1_max = 4.0, u_b_max = 0.025;
+  double m_b_min = 0.0, m_b_max = 2.0;
+};
+
+/// [controllers.<name>]: the paper's single-loop law, exactly as designed (no actuator limits).
 inline sim::ControllerSpec read_controller(Section s, const std::string& name,
-                                           const GliderParameters<double>& nominal, double w1_max,
-                                           double u_b_max) {
+                                           const GliderParameters<double>& nominal) {
   sim::ControllerSpec c;
   c.name = name;
-  const std::string alg = s.choice("algorithm", "", {"stw", "generalized", "variable_gain"});
-  const control::Algorithm kind = alg == "stw"           ? control::Algorithm::stw
-                                  : alg == "generalized" ? control::Algorithm::generalized
-                                                         : control::Algorithm::variable_gain;
+  const control::Algorithm kind = read_kind(s);
   const control::Discretisation disc = read_discretisation(s);
   auto& pitch = c.params.pitch;
   pitch.c1 = s.positive("c1", 0, true);
-  pitch.input_gain =
-      s.choice("input_gain", "unnormalised", {"unnormalised", "normalised"}) == "normalised"
-          ? control::InputGain::normalised
-          : control::InputGain::unnormalised;
+  pitch.input_gain = read_input_gain(s);
   const bool known = s.flag("known_disturbance", false);
   pitch.known_disturbance = known;
   pitch.nominal = nominal;
-  pitch.w1_max = w1_max;
   pitch.algorithm = read_algorithm(s.section("pitch"), kind, disc);
   auto& buoy = c.params.buoyancy;
   buoy.known_disturbance = known;
-  buoy.u_b_max = u_b_max;
   buoy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc);
   const Status st = c.params.validate();
+  if (!st) s.fail(st.error().field, to_message(st.error()));
+  s.done();
+  return c;
+}
+
+/// [cascade.<name>]: the cascade with its outer, inner and buoyancy loops and the actuators.
+inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
+                                     const GliderParameters<double>& nominal, const Actuators& a) {
+  sim::CascadeSpec c;
+  c.name = name;
+  const control::Algorithm kind = read_kind(s);
+  const control::Discretisation disc = read_discretisation(s);
+  auto& p = c.params;
+  p.c1 = s.positive("c1", 0, true);
+  p.c_r = s.positive("c_r", 0, true);
+  p.filter.omega_f = s.positive("filter_omega", p.filter.omega_f);
+  p.filter.zeta = s.positive("filter_zeta", p.filter.zeta);
+  // Command the mass within 90 % of its rail: it overshoots its filtered reference slightly.
+  p.r_p1_max = 0.9 * a.r_p1_max;
+  p.filter.rate_max = a.r_p1_dot_max;
+  p.w1_max = a.w1_max;
+  p.nominal = nominal;
+  p.outer = read_algorithm(s.section("outer"), kind, disc);
+  p.inner = read_algorithm(s.section("inner"), kind, disc);
+  p.buoyancy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc);
+  p.buoyancy.u_b_max = a.u_b_max;
+  p.buoyancy.m_b_min = a.m_b_min;
+  p.buoyancy.m_b_max = a.m_b_max;
+  const Status st = p.validate();
   if (!st) s.fail(st.error().field, to_message(st.error()));
   s.done();
   return c;
@@ -307,14 +347,21 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     loop.envelope.r_p1_max = e.positive("r_p1_max", loop.envelope.r_p1_max);
     e.done();
   }
-  double w1_max = std::numeric_limits<double>::infinity();
-  double u_b_max = std::numeric_limits<double>::infinity();
+  detail::Actuators act;
   {
     auto a = top.section("actuators");
-    w1_max = a.positive("w1_max", w1_max);
-    u_b_max = a.positive("u_b_max", u_b_max);
+    act.r_p1_max = a.positive("r_p1_max", act.r_p1_max);
+    act.r_p1_dot_max = a.positive("r_p1_dot_max", act.r_p1_dot_max);
+    act.w1_max = a.positive("w1_max", act.w1_max);
+    act.u_b_max = a.positive("u_b_max", act.u_b_max);
+    act.m_b_min = a.number("m_b_min", act.m_b_min);
+    act.m_b_max = a.positive("m_b_max", act.m_b_max);
+    if (!(act.m_b_min < act.m_b_max)) a.fail("m_b_max", "must exceed m_b_min");
     a.done();
   }
+  sc.structure = top.choice("structure", "cascade", {"cascade", "paper"}) == "paper"
+                     ? sim::Structure::paper
+                     : sim::Structure::cascade;
   {
     auto c = top.section("cvode");
     sc.cvode.method = c.choice("method", "bdf", {"bdf", "adams"}) == "adams"
@@ -338,10 +385,20 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     for (const auto& name : names) {
       if (name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
         cs.fail(name, "controller names use a-z, 0-9, '_' and '-' only");
-      sc.controllers.push_back(
-          detail::read_controller(cs.section(name.c_str()), name, sc.plant, w1_max, u_b_max));
+      sc.controllers.push_back(detail::read_controller(cs.section(name.c_str()), name, sc.plant));
     }
     cs.done();
+  }
+  if (const toml::table* t = root["cascade"].as_table()) {
+    auto cs = top.section("cascade");
+    std::vector<std::string> names;
+    for (auto&& [k, v] : *t)
+      names.emplace_back(k.str());
+    for (const auto& name : names)
+      sc.cascades.push_back(detail::read_cascade(cs.section(name.c_str()), name, sc.plant, act));
+    cs.done();
+  } else if (sc.structure == sim::Structure::cascade) {
+    top.fail("cascade", "structure = \"cascade\" needs [cascade.<name>] tables");
   }
   const Status st = loop.validate();
   if (!st) top.fail(st.error().field, to_message(st.error()));

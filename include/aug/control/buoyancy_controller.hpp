@@ -21,10 +21,16 @@ struct BuoyancyControllerParams {
   /// The paper's known-disturbance term (-delta2 in u2_eq); off by default.
   bool known_disturbance = false;
   Scalar u_b_max = std::numeric_limits<Scalar>::infinity();  ///< |u_b| limit [kg/s]
+  /// Ballast tank capacity [kg]: no pumping beyond it (u_b <= 0 at m_b_max, >= 0 at m_b_min).
+  Scalar m_b_min = -std::numeric_limits<Scalar>::infinity();
+  Scalar m_b_max = std::numeric_limits<Scalar>::infinity();
 
   Status validate() const noexcept {
     if (!(u_b_max > Scalar(0)))
       return Error{"u_b_max", "must be > 0 (infinity for no limit)", static_cast<double>(u_b_max)};
+    if (!(m_b_min < m_b_max))
+      return Error{"m_b_max", "ballast capacity must exceed m_b_min", static_cast<double>(m_b_max),
+                   true, static_cast<double>(m_b_min)};
     return algorithm.validate();
   }
 };
@@ -64,7 +70,7 @@ class BuoyancyController {
     Scalar u_eq{};
     if (!prepare(m_b, ref, delta2, out, u_eq)) return out;
     SuperTwistingAlgorithm<Scalar> alg = algorithm_;
-    alg.state().set_output_limits(shifted_limits(u_eq));
+    alg.state().set_output_limits(shifted_limits(m_b, u_eq));
     const Derivative<Scalar> d = alg.continuous(out.s2, z);
     out.valid = d.valid;
     out.z_dot = d.z_dot;
@@ -81,7 +87,7 @@ class BuoyancyController {
       fault_ = true;
       return last_.u_b;
     }
-    algorithm_.state().set_output_limits(shifted_limits(u_eq));
+    algorithm_.state().set_output_limits(shifted_limits(m_b, u_eq));
     const bool had_fault = algorithm_.state().fault();
     const Scalar v = algorithm_.update(out.s2, dt);
     if (algorithm_.state().fault() && !had_fault) {
@@ -116,11 +122,13 @@ class BuoyancyController {
     return true;
   }
 
-  // |u_b| <= u_b_max expressed as limits on v = u_b - u_eq.
-  OutputLimits<Scalar> shifted_limits(Scalar u_eq) const noexcept {
+  // |u_b| <= u_b_max and the tank capacity, expressed as limits on v = u_b - u_eq.
+  OutputLimits<Scalar> shifted_limits(Scalar m_b, Scalar u_eq) const noexcept {
     OutputLimits<Scalar> l = algorithm_.state().limits();
-    l.v_min = -params_.u_b_max - u_eq;
-    l.v_max = params_.u_b_max - u_eq;
+    const Scalar lo = m_b <= params_.m_b_min ? Scalar(0) : -params_.u_b_max;
+    const Scalar hi = m_b >= params_.m_b_max ? Scalar(0) : params_.u_b_max;
+    l.v_min = lo - u_eq;
+    l.v_max = hi - u_eq;
     return l;
   }
 

@@ -98,6 +98,8 @@ class SingleLoopController {
   }
 
   Integrals integrals() const noexcept { return Integrals(pitch_.z(), buoyancy_.z()); }
+  /// Integrals for the continuous form starting at x: the current z1, z2.
+  Integrals initial_integrals(const State& /*x*/) const noexcept { return integrals(); }
   void set_integrals(const Integrals& z) noexcept {
     pitch_.algorithm().state().set_z(z[0]);
     buoyancy_.algorithm().state().set_z(z[1]);

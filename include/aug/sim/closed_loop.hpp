@@ -193,7 +193,7 @@ RunResult simulate(const GliderParameters<double>& plant_params, Loop& loop,
   using Augmented = Eigen::Matrix<double, state::size + nz, 1>;
   using Integrals = typename Loop::Integrals;
   Augmented y;
-  y << x0, loop.integrals();
+  y << x0, loop.initial_integrals(x0);
   auto evaluate = [&](const Augmented& ya, double ts, Integrals& z_dot, double& d1, double& d2) {
     const GliderState<double> xs = ya.template head<state::size>();
     const Integrals z = ya.template tail<nz>();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "aug/control/cascade_controller.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/closed_loop.hpp"
@@ -20,9 +21,17 @@ struct GlideSpec {
   double speed = 0.3;      ///< V [m/s]
 };
 
+/// Which pitch structure flies: the paper's single loop or the cascade (docs/cascade.md).
+enum class Structure { cascade, paper };
+
 struct ControllerSpec {
   std::string name;  ///< e.g. "stw", "vgstw": the trace is <scenario>_<name>.csv
-  control::SingleLoopParams<double> params{};
+  control::SingleLoopParams<double> params{};  ///< [controllers.<name>]: the paper's law
+};
+
+struct CascadeSpec {
+  std::string name;
+  control::CascadeParams<double> params{};  ///< [cascade.<name>]
 };
 
 struct Scenario {
@@ -34,7 +43,9 @@ struct Scenario {
   ClosedLoopOptions loop{};
   Integrator integrator = Integrator::rk4;
   CvodeOptions cvode{};
-  std::vector<ControllerSpec> controllers;
+  Structure structure = Structure::cascade;
+  std::vector<ControllerSpec> controllers;  ///< the paper's single loop, by name
+  std::vector<CascadeSpec> cascades;        ///< the cascade, by name
 };
 
 }  // namespace aug::sim

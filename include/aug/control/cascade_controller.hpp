@@ -1,0 +1,244 @@
+#pragma once
+// A pitch structure that works on this glider (docs/cascade.md): the outer sliding loop on
+//   s1 = c1 e1 + e1_dot
+// commands the moving-mass POSITION r_c (pitch is governed by the gravity moment
+// -m_p g r_p1 cos(theta)), a command filter makes it a smooth reference r_ref, and an inner
+// sliding loop on
+//   s_r = c_r (r_p1 - r_ref) + (r_p1_dot - r_ref_dot)
+// commands the mass acceleration w1 (input gain exactly 1, where the matched delta1 enters).
+// The moving mass is then a controlled state, not the unstable zero dynamics of the paper's law.
+// Buoyancy is the paper's loop (BuoyancyController). Same STW / VGSTW algorithms in every loop.
+
+#include <Eigen/Core>
+#include <limits>
+
+#include "aug/control/buoyancy_controller.hpp"
+#include "aug/control/command_filter.hpp"
+#include "aug/control/pitch_controller.hpp"
+#include "aug/control/single_loop_controller.hpp"
+
+namespace aug::control {
+
+template <class Scalar>
+struct CascadeParams {
+  Scalar c1{};                           ///< outer surface slope [1/s]
+  AlgorithmParams<Scalar> outer{};       ///< on s1; output v in rad/s^2 (s1_dot = v)
+  Scalar r_p1_max = Scalar(0.1);         ///< rail: |r_c| <= r_p1_max [m]
+  CommandFilterParams<Scalar> filter{};  ///< rate_max is the mass speed bound [m/s]
+  Scalar c_r{};                          ///< inner surface slope [1/s]
+  AlgorithmParams<Scalar> inner{};       ///< on s_r; output in m/s^2
+  Scalar w1_max = std::numeric_limits<Scalar>::infinity();  ///< |w1| [m/s^2]
+  BuoyancyControllerParams<Scalar> buoyancy{};
+  GliderParameters<Scalar> nominal{};  ///< the controller's own model copy
+
+  Status validate() const noexcept {
+    using aug::detail::is_finite;
+    if (!is_finite(c1) || !(c1 > Scalar(0)))
+      return Error{"c1", "must be positive and finite", static_cast<double>(c1)};
+    if (!is_finite(c_r) || !(c_r > Scalar(0)))
+      return Error{"c_r", "must be positive and finite", static_cast<double>(c_r)};
+    if (!is_finite(r_p1_max) || !(r_p1_max > Scalar(0)))
+      return Error{"r_p1_max", "rail must be positive and finite", static_cast<double>(r_p1_max)};
+    if (!(w1_max > Scalar(0)))
+      return Error{"w1_max", "must be > 0 (infinity for no limit)", static_cast<double>(w1_max)};
+    Status st = nominal.validate();
+    if (st) st = outer.validate();
+    if (st) st = filter.validate();
+    if (st) st = inner.validate();
+    if (st) st = buoyancy.validate();
+    return st;
+  }
+};
+
+template <class Scalar>
+class CascadeController {
+ public:
+  using Params = CascadeParams<Scalar>;
+  using State = GliderState<Scalar>;
+  /// [z1 (outer pitch), z2 (buoyancy), z_r (inner), r_ref, r_ref_dot]
+  static constexpr int integral_count = 5;
+  using Integrals = Eigen::Matrix<Scalar, integral_count, 1>;
+
+  CascadeController() = default;
+
+  static Result<CascadeController> create(const Params& p) noexcept {
+    const Status st = p.validate();
+    if (!st) return st.error();
+    CascadeController c;
+    c.p_ = p;
+    c.model_ = GliderModel<Scalar>(p.nominal);
+    c.outer_ = SuperTwistingAlgorithm<Scalar>::create(p.outer).value();
+    c.inner_ = SuperTwistingAlgorithm<Scalar>::create(p.inner).value();
+    c.filter_ = CommandFilter<Scalar>(p.filter);
+    c.buoyancy_ = BuoyancyController<Scalar>::create(p.buoyancy).value();
+    return c;
+  }
+
+  /// Sampled form. The filter starts at the measured mass position on the first update.
+  ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref, Scalar dt,
+                               const KnownDisturbance<Scalar>& d = {}) noexcept {
+    ControlSample<Scalar> out;
+    out.z1 = outer_.state().z();
+    out.z2 = buoyancy_.z();
+    Outer o;
+    if (!finite_inputs(x, ref) || !aug::detail::is_finite(dt) || !(dt > Scalar(0))) {
+      fault_ = true;
+      out.u = last_u_;
+      out.valid = false;
+      return out;
+    }
+    if (!started_) {
+      filter_state_ = {x[state::r_p1], Scalar(0)};
+      started_ = true;
+    }
+    outer_equivalent(x, ref.pitch, o);
+    outer_.state().set_output_limits(outer_limits(o));
+    const Scalar r_c = o.r_command(outer_.update(o.s1, dt));
+    const Inner in = inner_equivalent(x, filter_state_, r_c);
+    inner_.state().set_output_limits(inner_limits(in.u_eq));
+    const Scalar w1 = in.u_eq + inner_.update(in.s_r, dt);
+    filter_state_ = filter_.step(filter_state_, r_c, dt);
+    out.u[input::w1] = w1;
+    out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
+    out.s1 = o.s1;
+    out.s2 = buoyancy_.last().s2;
+    out.valid = !fault();
+    last_u_ = out.u;
+    last_r_c_ = r_c;
+    return out;
+  }
+
+  /// Continuous form at integrals y = [z1, z2, z_r, r_ref, r_ref_dot]; dy/dt into y_dot.
+  ControlSample<Scalar> continuous(const State& x, const GliderReference<Scalar>& ref,
+                                   const Integrals& y, Integrals& y_dot,
+                                   const KnownDisturbance<Scalar>& d = {}) const noexcept {
+    ControlSample<Scalar> out;
+    y_dot.setZero();
+    out.z1 = y[0];
+    out.z2 = y[1];
+    if (!finite_inputs(x, ref) || !y.allFinite()) {
+      out.valid = false;
+      return out;
+    }
+    Outer o;
+    outer_equivalent(x, ref.pitch, o);
+    SuperTwistingAlgorithm<Scalar> outer = outer_, inner = inner_;
+    outer.state().set_output_limits(outer_limits(o));
+    const Derivative<Scalar> dv = outer.continuous(o.s1, y[0]);
+    const Scalar r_c = o.r_command(dv.v);
+    const FilterState<Scalar> fs{y[3], y[4]};
+    const Inner in = inner_equivalent(x, fs, r_c);
+    inner.state().set_output_limits(inner_limits(in.u_eq));
+    const Derivative<Scalar> di = inner.continuous(in.s_r, y[2]);
+    const BuoyancyOutput<Scalar> b =
+        buoyancy_.continuous(x[state::m_b], ref.buoyancy, y[1], d.delta2);
+    out.u << in.u_eq + di.v, b.u_b;
+    out.s1 = o.s1;
+    out.s2 = b.s2;
+    out.valid = dv.valid && di.valid && b.valid;
+    y_dot << dv.z_dot, b.z_dot, di.z_dot, fs.r_dot, filter_.acceleration(fs, r_c);
+    return out;
+  }
+
+  /// Integrals for the continuous form starting at x: the current z, and the filter at the
+  /// measured mass position, at rest, unless the sampled form already started it.
+  Integrals initial_integrals(const State& x) const noexcept {
+    Integrals y = integrals();
+    if (!started_) y.template tail<2>() << x[state::r_p1], Scalar(0);
+    return y;
+  }
+  Integrals integrals() const noexcept {
+    Integrals y;
+    y << outer_.state().z(), buoyancy_.z(), inner_.state().z(), filter_state_.r,
+        filter_state_.r_dot;
+    return y;
+  }
+  /// The current filtered mass-position reference (sampled form) [m].
+  FilterState<Scalar> mass_reference() const noexcept { return filter_state_; }
+  Scalar mass_command() const noexcept { return last_r_c_; }
+
+  bool fault() const noexcept {
+    return fault_ || outer_.state().fault() || inner_.state().fault() || buoyancy_.fault();
+  }
+  void reset() noexcept {
+    outer_.state().reset();
+    inner_.state().reset();
+    buoyancy_.reset();
+    filter_state_ = {};
+    started_ = false;
+    fault_ = false;
+    last_u_.setZero();
+    last_r_c_ = Scalar(0);
+  }
+
+ private:
+  // Outer loop: s1_dot = c1 e1_dot + omega2_dot(r) - theta_d_ddot with omega2_dot(r) linearised
+  // in the mass position, omega2_dot ~ f0 + D (r - r_p1), D = d omega2_dot / d r_p1 < 0.
+  struct Outer {
+    Scalar s1{}, q{}, D{}, r_p1{};
+    // r_c such that the model's s1_dot equals v.
+    Scalar r_command(Scalar v) const noexcept { return r_p1 + (v - q) / D; }
+  };
+  struct Inner {
+    Scalar s_r{}, u_eq{};
+  };
+
+  void outer_equivalent(const State& x, const PitchReference<Scalar>& ref,
+                        Outer& o) const noexcept {
+    const Scalar e1_dot = x[state::omega2] - ref.theta_d_dot;
+    o.s1 = p_.c1 * (x[state::theta] - ref.theta_d) + e1_dot;
+    o.r_p1 = x[state::r_p1];
+    const Scalar h = Scalar(1e-3);  // [m] central difference: the moment is nearly linear in r_p1
+    State xp = x, xm = x;
+    xp[state::r_p1] += h;
+    xm[state::r_p1] -= h;
+    o.D = (model_.accelerations(xp, Scalar(0)).omega2_dot -
+           model_.accelerations(xm, Scalar(0)).omega2_dot) /
+          (Scalar(2) * h);
+    o.q = model_.accelerations(x, Scalar(0)).omega2_dot + p_.c1 * e1_dot - ref.theta_d_ddot;
+  }
+
+  // The rail |r_c| <= r_p1_max as limits on v = q + D (r_c - r_p1) (D < 0 flips the order).
+  OutputLimits<Scalar> outer_limits(const Outer& o) const noexcept {
+    OutputLimits<Scalar> l = outer_.state().limits();
+    const Scalar a = o.q + o.D * (p_.r_p1_max - o.r_p1), b = o.q + o.D * (-p_.r_p1_max - o.r_p1);
+    l.v_min = a < b ? a : b;
+    l.v_max = a < b ? b : a;
+    return l;
+  }
+
+  // Inner loop: s_r_dot = c_r e_r_dot + w1 - r_ref_ddot, so w1 = r_ref_ddot - c_r e_r_dot + v.
+  Inner inner_equivalent(const State& x, const FilterState<Scalar>& fs, Scalar r_c) const noexcept {
+    const Scalar e_r = x[state::r_p1] - fs.r, e_r_dot = x[state::r_p1_dot] - fs.r_dot;
+    return {p_.c_r * e_r + e_r_dot, filter_.acceleration(fs, r_c) - p_.c_r * e_r_dot};
+  }
+
+  OutputLimits<Scalar> inner_limits(Scalar u_eq) const noexcept {
+    OutputLimits<Scalar> l = inner_.state().limits();
+    l.v_min = -p_.w1_max - u_eq;
+    l.v_max = p_.w1_max - u_eq;
+    return l;
+  }
+
+  static bool finite_inputs(const State& x, const GliderReference<Scalar>& r) noexcept {
+    using aug::detail::is_finite;
+    for (int i = 0; i < state::dynamic_size; ++i)
+      if (!is_finite(x[i])) return false;
+    return is_finite(r.pitch.theta_d) && is_finite(r.pitch.theta_d_dot) &&
+           is_finite(r.pitch.theta_d_ddot) && is_finite(r.buoyancy.m_b_d) &&
+           is_finite(r.buoyancy.m_b_d_dot);
+  }
+
+  Params p_{};
+  GliderModel<Scalar> model_{};
+  SuperTwistingAlgorithm<Scalar> outer_{}, inner_{};
+  CommandFilter<Scalar> filter_{};
+  BuoyancyController<Scalar> buoyancy_{};
+  FilterState<Scalar> filter_state_{};
+  GliderInput<Scalar> last_u_ = GliderInput<Scalar>::Zero();
+  Scalar last_r_c_{};
+  bool started_ = false;
+  bool fault_ = false;
+};
+
+}  // namespace aug::control
