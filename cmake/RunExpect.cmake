@@ -1,5 +1,6 @@
-# cmake -DCMD="prog;arg;..." -DEXPECT_RC=N [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex] -P RunExpect.cmake
+# cmake -DCMD="prog|arg|..." -DEXPECT_RC=N [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex] -P RunExpect.cmake
 # Runs a command and fails unless its exit code and output match exactly what is expected.
+string(REPLACE "|" ";" CMD "${CMD}")
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 120)
 set(fail "")

@@ -13,7 +13,7 @@ function(aug_add_cli_test name)
   if(DEFINED ARG_STDERR)
     list(APPEND defs "-DEXPECT_STDERR=${ARG_STDERR}")
   endif()
-  string(REPLACE ";" "\\;" cmd "${ARG_COMMAND}")
+  string(REPLACE ";" "|" cmd "${ARG_COMMAND}")  # RunExpect.cmake splits on |
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs} -P
                                 ${PROJECT_SOURCE_DIR}/cmake/RunExpect.cmake)
 endfunction()
@@ -36,3 +36,10 @@ aug_add_cli_test(apps_trim_missing_option EXIT 2 STDERR "required"
   COMMAND $<TARGET_FILE:aug_trim>)
 aug_add_cli_test(apps_trim_help EXIT 0 STDOUT "--glide-angle.*--speed"
   COMMAND $<TARGET_FILE:aug_trim> --help)
+
+# --- aug_sim: the scenario reader (unit tests) and the command line (end to end) ------------------
+if(TARGET aug_sim)
+  find_package(tomlplusplus REQUIRED)
+  aug_add_catch_test(aug_tests_apps test_scenario_file.cpp
+                     LIBS tomlplusplus::tomlplusplus aug::cvode)
+endif()
