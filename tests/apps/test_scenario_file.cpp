@@ -1,0 +1,227 @@
+#include "../../apps/scenario_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "aug/sim/cvode_plant_integrator.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using aug::apps::read_scenario_file;
+using aug::apps::ScenarioError;
+using aug::sim::RunStatus;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+const fs::path kScenarios = fs::path(AUG_SOURCE_DIR) / "data" / "scenarios";
+const fs::path kFixtures = fs::path(AUG_SOURCE_DIR) / "tests" / "apps" / "scenario_fixtures";
+
+std::vector<fs::path> shipped_scenarios() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(kScenarios))
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// What aug_sim does for one (scenario, controller) pair.
+template <class Loop>
+aug::sim::RunResult run(const aug::sim::Scenario& sc, Loop& loop, aug::sim::Integrator integrator,
+                        std::vector<aug::sim::TraceRow>& rows) {
+  const auto x0 = aug::compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed);
+  const auto xr = aug::compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed);
+  REQUIRE(x0.ok());
+  REQUIRE(xr.ok());
+  aug::control::GliderReference<double> ref;
+  ref.pitch.theta_d = xr.value().theta;
+  ref.buoyancy.m_b_d = xr.value().m_b;
+  rows.clear();
+  auto record = [&](const aug::sim::TraceRow& r) { rows.push_back(r); };
+  if (integrator == aug::sim::Integrator::cvode) {
+    aug::sim::CvodePlantIntegrator cvode(sc.cvode);
+    REQUIRE(cvode.status().ok());
+    return aug::sim::simulate(sc.plant, loop, x0.value().state(), ref, sc.loop, cvode, record);
+  }
+  return aug::sim::simulate(sc.plant, loop, x0.value().state(), ref, sc.loop,
+                            aug::sim::Rk4PlantIntegrator{sc.loop.rk4_substeps}, record);
+}
+
+// The message of the ScenarioError that reading `fixture` throws ("" if it does not throw).
+std::string error_of(const std::string& fixture) {
+  try {
+    read_scenario_file(kFixtures / fixture);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scenario]") {
+  const auto files = shipped_scenarios();
+  std::set<std::string> names;
+  for (const auto& f : files)
+    names.insert(f.stem().string());
+  CHECK(names.count("nominal") == 1);
+  CHECK(names.count("disturbance") == 1);
+  CHECK(names.count("parameter_variation") == 1);
+
+  for (const auto& file : files) {
+    INFO(file.string());
+    aug::sim::Scenario sc;
+    REQUIRE_NOTHROW(sc = read_scenario_file(file));
+    CHECK(sc.name == file.stem().string());
+    CHECK_FALSE(sc.description.empty());
+    REQUIRE_FALSE((sc.controllers.empty() && sc.cascades.empty()));
+    sc.loop.duration = 0.2;
+    REQUIRE(sc.loop.validate().ok());
+    const long expected = std::lround(0.2 / sc.loop.sample_time) + 1;
+    const auto integrators = {aug::sim::Integrator::rk4, aug::sim::Integrator::cvode};
+    // The structure that flies (the cascade): completes the 0.2 s.
+    for (const auto& spec : sc.cascades) {
+      INFO("cascade " << spec.name);
+      for (auto integ : integrators) {
+        auto loop = aug::control::CascadeController<double>::create(spec.params);
+        REQUIRE(loop.ok());
+        auto c = loop.value();
+        std::vector<aug::sim::TraceRow> rows;
+        const auto res = run(sc, c, integ, rows);
+        INFO("reason: " << res.reason);
+        CHECK(res.status == RunStatus::ok);
+        CHECK(res.samples == expected);
+        CHECK(rows.back().t == Approx(0.2).margin(1e-12));
+        // It flew: the pitch started moving towards the climb reference.
+        CHECK(rows.back().x[aug::state::omega2] > 0);
+      }
+    }
+    if (sc.structure == aug::sim::Structure::cascade) CHECK_FALSE(sc.cascades.empty());
+    // The paper's single loop: may hit the moving-mass rail within 0.2 s, but never fails to
+    // integrate, and the trace ends at the reported time.
+    for (const auto& spec : sc.controllers) {
+      INFO("paper controller " << spec.name);
+      for (auto integ : integrators) {
+        auto loop = aug::control::SingleLoopController<double>::create(spec.params);
+        REQUIRE(loop.ok());
+        auto c = loop.value();
+        std::vector<aug::sim::TraceRow> rows;
+        const auto res = run(sc, c, integ, rows);
+        INFO("reason: " << res.reason);
+        CHECK(res.status != RunStatus::solver);
+        CHECK(res.samples == long(rows.size()));
+        CHECK(rows.back().t == res.t_end);
+        CHECK(res.t_end > 0.1);
+        if (res.status == RunStatus::ok) CHECK(res.samples == expected);
+      }
+    }
+  }
+}
+
+TEST_CASE("scenario files: the shipped files say what the paper says", "[apps][scenario]") {
+  const auto nominal = read_scenario_file(kScenarios / "nominal.toml");
+  CHECK(nominal.initial.glide_angle == Approx(-25 * kDeg));
+  CHECK(nominal.initial.speed == 0.3);
+  CHECK(nominal.reference.glide_angle == Approx(25 * kDeg));
+  CHECK(nominal.loop.sample_time == 0.001);
+  CHECK(nominal.loop.duration == 60.0);
+  CHECK(nominal.loop.mode == aug::sim::Mode::sampled);
+  CHECK(nominal.integrator == aug::sim::Integrator::rk4);
+  CHECK(nominal.loop.envelope.alpha_max == Approx(20 * kDeg));
+  CHECK(nominal.loop.events.empty());
+  CHECK(nominal.loop.disturbance.a1 == 0.0);
+  REQUIRE(nominal.controllers.size() >= 2);
+  const auto vg = std::find_if(nominal.controllers.begin(), nominal.controllers.end(),
+                               [](const auto& c) { return c.name == "vgstw"; });
+  REQUIRE(vg != nominal.controllers.end());
+  CHECK(vg->params.pitch.c1 == 1.4);
+  CHECK(vg->params.pitch.algorithm.kind == aug::control::Algorithm::generalized);
+  CHECK(vg->params.pitch.algorithm.generalized.k1 == 9.0);
+  CHECK(vg->params.pitch.algorithm.generalized.k2 == 0.2);
+  CHECK(vg->params.pitch.algorithm.generalized.k3 == 0.01);
+  CHECK(vg->params.buoyancy.algorithm.generalized.k2 == 0.008);
+
+  const auto dist = read_scenario_file(kScenarios / "disturbance.toml");
+  CHECK(dist.loop.disturbance.a1 == 5.0);
+  CHECK(dist.loop.disturbance.a2 == 0.1);
+  CHECK(dist.loop.disturbance.omega == Approx(kPi));
+
+  const auto pv = read_scenario_file(kScenarios / "parameter_variation.toml");
+  REQUIRE(pv.loop.events.size() == 1);
+  CHECK(pv.loop.events[0].t == 30.0);
+  CHECK(pv.loop.events[0].hydro_factor == 1.3);
+}
+
+TEST_CASE("scenario files: the minimal fixture is valid", "[apps][scenario]") {
+  // Every malformed fixture is this file with one thing broken, so each error below is that one.
+  const auto sc = read_scenario_file(kFixtures / "minimal.toml");
+  CHECK(sc.name == "minimal");
+  CHECK(sc.loop.duration == 0.2);
+  REQUIRE(sc.controllers.size() == 1);
+  CHECK(sc.controllers[0].params.pitch.algorithm.stw.k1 == 9.0);
+}
+
+TEST_CASE("scenario files: each kind of error names the file, the key and the problem",
+          "[apps][scenario]") {
+  struct Case {
+    const char* fixture;
+    const char* message;  // everything after "<file>: "
+  };
+  const Case cases[] = {
+      {"unknown_key.toml", "key 'durration' (line 3): unknown key"},
+      {"unknown_nested_key.toml", "key 'controllers.stw.pitch.kk1' (line 16): unknown key"},
+      {"wrong_type.toml", "key 'sample_time' (line 3): expected a number, got a string"},
+      {"negative_sample_time.toml", "key 'sample_time' (line 3): must be > 0, got -0.001"},
+      {"negative_gain.toml", "key 'controllers.stw.pitch.k1' (line 14): must be > 0, got -1"},
+      {"negative_hydro_factor.toml",
+       "key 'events[0].hydro_factor' (line 7): must be > 0, got -1.3"},
+      {"unknown_enum.toml", "key 'integrator' (line 3): 'euler' is not one of: rk4, cvode"},
+      {"missing_c1.toml", "key 'controllers.stw.c1': missing (a number is required)"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = (kFixtures / c.fixture).string();
+    const std::string msg = error_of(c.fixture);
+    INFO(msg);
+    CHECK(starts_with(msg, file + ": " + c.message));
+  }
+}
+
+TEST_CASE("scenario files: syntax errors give the line", "[apps][scenario]") {
+  const std::string file = (kFixtures / "syntax_error.toml").string();
+  const std::string msg = error_of("syntax_error.toml");
+  INFO(msg);
+  CHECK(starts_with(msg, file + ": line 3: malformed TOML: "));
+
+  const std::string missing = (kFixtures / "no_such_file.toml").string();
+  std::string what;
+  try {
+    read_scenario_file(missing);
+  } catch (const std::exception& e) {
+    what = e.what();
+  }
+  INFO(what);
+  CHECK(starts_with(what, missing + ": "));
+}
+
+TEST_CASE("scenario files: an infeasible glide angle names the shallowest feasible one",
+          "[apps][scenario]") {
+  const std::string file = (kFixtures / "infeasible_glide.toml").string();
+  const std::string msg = error_of("infeasible_glide.toml");
+  INFO(msg);
+  CHECK(starts_with(msg, file + ": key 'reference.glide_angle' (line 8): no steady glide: "));
+  // Default polar: the shallowest climb is atan of the positive root, 6.31 deg (aug_trim says the
+  // same for dives, -6.31 deg).
+  CHECK(msg.find("the shallowest feasible glide angle is 6.31") != std::string::npos);
+  CHECK(msg.find(" deg") != std::string::npos);
+}
