@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 
 bash scripts/install-deps.sh --plots
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAUG_BUILD_TESTS=OFF >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs" --target aug_sim aug_trim
 
 echo "== cascade structure (default): out/"

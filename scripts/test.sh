@@ -10,7 +10,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 bash scripts/install-deps.sh --plots
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAUG_BUILD_TESTS=ON -DAUG_BUILD_APPS=ON -DAUG_SANITIZE=OFF
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
