@@ -42,4 +42,29 @@ if(TARGET aug_sim)
   find_package(tomlplusplus REQUIRED)
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp
                      LIBS tomlplusplus::tomlplusplus aug::cvode)
+
+  set(sim $<TARGET_FILE:aug_sim>)
+  set(sim_scratch ${CMAKE_CURRENT_BINARY_DIR}/aug_sim_scratch)
+  foreach(case outputs unwritable rename_fails)
+    add_test(NAME apps_sim_${case}
+             COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DWORK=${sim_scratch}/${case} -DCASE=${case}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)
+  endforeach()
+  aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
+  aug_add_cli_test(apps_sim_list EXIT 0
+    STDOUT "(^|\n)disturbance +[^\n]*disturbance[.]toml\n.*(^|\n)nominal +[^\n]*nominal[.]toml\n.*(^|\n)parameter_variation +[^\n]*parameter_variation[.]toml\n"
+    COMMAND ${sim} --list)
+  aug_add_cli_test(apps_sim_unknown_option EXIT 2 STDERR "--bogus" COMMAND ${sim} --bogus)
+  aug_add_cli_test(apps_sim_no_scenario EXIT 2 STDERR "--scenario is required" COMMAND ${sim})
+  aug_add_cli_test(apps_sim_unknown_scenario EXIT 2
+    STDERR "unknown scenario 'no_such_scenario' \\(known:[^)]* nominal "
+    COMMAND ${sim} --scenario no_such_scenario --out ${sim_scratch}/usage)
+  foreach(ts 0 -1 nan)
+    aug_add_cli_test(apps_sim_sample_time_${ts} EXIT 2 STDERR "sample_time = ${ts}: must be > 0"
+      COMMAND ${sim} --scenario nominal --sample-time ${ts} --out ${sim_scratch}/usage)
+  endforeach()
+  aug_add_cli_test(apps_sim_malformed_file EXIT 2
+    STDERR "unknown_key\\.toml: key 'durration' \\(line 3\\): unknown key"
+    COMMAND ${sim} --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures/unknown_key.toml
+            --out ${sim_scratch}/usage)
 endif()
