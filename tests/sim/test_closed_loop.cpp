@@ -383,6 +383,27 @@ TEST_CASE("closed loop: a parameter event changes the plant at its time", "[sim]
   CHECK(std::string(bad.validate().error().field) == "events.hydro_factor");
 }
 
+TEST_CASE("closed loop: parameter events must be in time order", "[sim][events]") {
+  // The events are applied by walking the list in order; one listed after a later one would
+  // wait for it (a factor 2 meant for t = 0.5 s would only act from t = 1 s), so such a list is
+  // refused.
+  Nominal nom;
+  nom.opts.duration = 2.0;
+  nom.opts.events = {{1.0, 1.3}, {0.5, 2.0}};
+  const aug::Status st = nom.opts.validate();
+  REQUIRE_FALSE(st.ok());
+  CHECK(std::string(st.error().field) == "events.t");
+  CHECK(st.error().value == 0.5);
+  nom.opts.events = {{0.5, 2.0}, {0.5, 1.5}, {1.0, 1.3}};  // equal times are fine: the last wins
+  CHECK(nom.opts.validate().ok());
+  std::vector<TraceRow> both, last;
+  nom.opts.events = {{0.5, 2.0}, {0.5, 1.5}};
+  REQUIRE(nom.run_rk4(both).status == RunStatus::ok);
+  nom.opts.events = {{0.5, 1.5}};
+  REQUIRE(nom.run_rk4(last).status == RunStatus::ok);
+  CHECK(both.back().x == last.back().x);
+}
+
 TEST_CASE("closed loop: the disturbance formulas are what the trace records",
           "[sim][disturbance]") {
   Nominal nom;

@@ -47,8 +47,12 @@ struct ClosedLoopOptions {
     if (duration / sample_time > 1e9)
       return Error{"sample_time", "too many samples for the duration", sample_time};
     if (rk4_substeps < 1) return Error{"rk4_substeps", "must be >= 1", double(rk4_substeps)};
+    double previous_t = 0;
     for (const auto& e : events) {
       if (!std::isfinite(e.t) || e.t < 0) return Error{"events.t", "must be >= 0", e.t};
+      if (e.t < previous_t)  // applied in list order: an earlier time listed later would wait
+        return Error{"events.t", "must not precede the previous event", e.t, true, previous_t};
+      previous_t = e.t;
       if (!std::isfinite(e.hydro_factor) || !(e.hydro_factor > 0))
         return Error{"events.hydro_factor", "must be > 0", e.hydro_factor};
     }
