@@ -1,0 +1,192 @@
+// The glider controllers' update() and continuous() never allocate: a counting global operator
+// new armed only around the calls under test, and Eigen's own malloc guard. Own executable, so
+// the replacement does not affect other tests.
+
+#define EIGEN_RUNTIME_NO_MALLOC
+
+#include <Eigen/Core>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#include "aug/control/cascade_controller.hpp"
+#include "aug/control/single_loop_controller.hpp"
+#include "aug/control/table3_gains.hpp"
+#include "aug/model/trim.hpp"
+
+namespace {
+bool g_armed = false;
+long g_allocations = 0;
+
+void* counted_alloc(std::size_t n) {
+  if (g_armed) ++g_allocations;
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+
+struct Armed {
+  Armed() {
+    g_allocations = 0;
+    g_armed = true;
+    Eigen::internal::set_is_malloc_allowed(false);
+  }
+  ~Armed() {
+    Eigen::internal::set_is_malloc_allowed(true);
+    g_armed = false;
+  }
+};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  return counted_alloc(n);
+}
+void* operator new[](std::size_t n) {
+  return counted_alloc(n);
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  if (g_armed) ++g_allocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  if (g_armed) ++g_allocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+using namespace aug;
+using namespace aug::control;
+
+namespace {
+
+template <class S>
+SingleLoopParams<S> paper_params(bool vgstw) {
+  const Table3Gains<S> g = table3<S>(PaperScenario::nominal);
+  SingleLoopParams<S> p;
+  p.pitch.c1 = g.c1;
+  p.pitch.algorithm =
+      vgstw ? vgstw_gains(g.gamma11, g.gamma12, g.gamma13) : stw_gains(g.gamma11, g.gamma12);
+  p.buoyancy.algorithm =
+      vgstw ? vgstw_gains(g.gamma21, g.gamma22, g.gamma23) : stw_gains(g.gamma21, g.gamma22);
+  p.pitch.w1_max = S(4);  // exercise the shifted limits too
+  p.buoyancy.u_b_max = S(0.025);
+  return p;
+}
+
+template <class S>
+CascadeParams<S> cascade_params() {
+  CascadeParams<S> p;
+  p.c1 = S(0.8);
+  p.c_r = S(10);
+  p.filter.omega_f = S(4);
+  p.filter.rate_max = S(0.05);
+  p.outer = vgstw_gains(S(1), S(0.1), S(1));
+  p.inner = vgstw_gains(S(4), S(16), S(1));
+  p.buoyancy.algorithm = vgstw_gains(S(0.85), S(0.7), S(1));
+  p.r_p1_max = S(0.09);
+  p.w1_max = S(4);
+  p.buoyancy.u_b_max = S(0.025);
+  p.buoyancy.m_b_min = S(0);
+  p.buoyancy.m_b_max = S(2);
+  return p;
+}
+
+/// Calls update() and continuous() n times on states along a small pitch oscillation about the
+/// climb trim; returns a checksum so nothing is optimised away.
+template <class Controller, class S>
+S exercise(Controller& c, const GliderState<S>& x0, const GliderReference<S>& ref, int n) {
+  using Integrals = typename Controller::Integrals;
+  S sum(0);
+  GliderState<S> x = x0;
+  Integrals y_dot;
+  for (int k = 0; k < n; ++k) {
+    x[state::theta] = x0[state::theta] + S(0.03) * std::sin(S(k) * S(1e-3));
+    const ControlSample<S> out = c.update(x, ref, S(1e-3));
+    const Integrals y = c.initial_integrals(x);
+    const ControlSample<S> cont = c.continuous(x, ref, y, y_dot);
+    sum += out.u[input::w1] + cont.u[input::u_b] + y_dot[0];
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("The allocation counter and Eigen's guard work", "[control][alloc][glider]") {
+  volatile std::size_t n = 64;
+  volatile int sink = 0;
+  {
+    Armed armed;
+    std::unique_ptr<int[]> p(new int[n]);
+    p[0] = 1;
+    sink = p[0];
+    CHECK_FALSE(Eigen::internal::is_malloc_allowed());
+  }
+  CHECK(sink == 1);
+  CHECK(g_allocations >= 1);
+  CHECK(Eigen::internal::is_malloc_allowed());
+}
+
+TEMPLATE_TEST_CASE("Glider controllers: update() and continuous() do not allocate",
+                   "[control][alloc][glider]", float, double) {
+  using S = TestType;
+  const Trim<S> climb =
+      compute_trim(GliderParameters<S>{}, S(25 * 3.14159265 / 180), S(0.3)).value();
+  GliderReference<S> ref;
+  ref.pitch.theta_d = climb.theta;
+  ref.buoyancy.m_b_d = climb.m_b;
+  GliderState<S> x0 = climb.state();
+  x0[state::m_b] += S(0.01);
+  constexpr int n = 100000;
+
+  for (const bool vgstw : {false, true}) {
+    long count = -1;
+    S sum(0);
+    bool created = false;
+    {
+      Armed armed;
+      const auto c = SingleLoopController<S>::create(paper_params<S>(vgstw));
+      created = c.ok();
+      if (created) {
+        SingleLoopController<S> ctl = c.value();
+        sum = exercise(ctl, x0, ref, n);
+      }
+      count = g_allocations;
+    }
+    INFO("single loop, vgstw " << vgstw);
+    REQUIRE(created);
+    CHECK(count == 0);
+    CHECK(std::isfinite(double(sum)));
+  }
+  {
+    long count = -1;
+    S sum(0);
+    bool created = false;
+    {
+      Armed armed;
+      const auto c = CascadeController<S>::create(cascade_params<S>());
+      created = c.ok();
+      if (created) {
+        CascadeController<S> ctl = c.value();
+        sum = exercise(ctl, x0, ref, n);
+      }
+      count = g_allocations;
+    }
+    INFO("cascade");
+    REQUIRE(created);
+    CHECK(count == 0);
+    CHECK(std::isfinite(double(sum)));
+  }
+}
