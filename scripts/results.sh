@@ -23,7 +23,8 @@ def f(v, scale=1.0, fmt="{:.3g}"):
 print("| scenario | ctrl | integrator | status | t_end [s] | theta settle [s] | theta sse [deg] | m_em settle [s] | m_em sse [kg] | s1 band [rad/s] | s2 band [kg] | TV(w1) [m/s^2] | TV(u_b) [kg/s] |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
-    print(f"| {r['scenario']} | {r['controller']} | {r['integrator']} | {r['status']} | {f(r['t_end'], fmt='{:.2f}')} | "
+    status = r['status'].replace('|', '\\|')
+    print(f"| {r['scenario']} | {r['controller']} | {r['integrator']} | {status} | {f(r['t_end'], fmt='{:.2f}')} | "
           f"{f(r['theta_settling_time'], fmt='{:.2f}')} | {f(r['theta_sse'], deg)} | {f(r['m_em_settling_time'], fmt='{:.2f}')} | "
           f"{f(r['m_em_sse'])} | {f(r['s1_band'])} | {f(r['s2_band'])} | {f(r['w1_total_variation'])} | {f(r['u_b_total_variation'])} |")
 PY
