@@ -541,3 +541,27 @@ TEST_CASE("Paper controllers: float and double agree on a short closed loop", "[
   CHECK(a.err_w <= 1e-3 * a.scale_w);
   CHECK(a.err_theta <= 1e-5);
 }
+
+TEST_CASE("a second refused sample in a row still holds the output", "[control][glider][fault]") {
+  const auto g = table3<double>(PaperScenario::nominal);
+  SingleLoopParams<double> p;
+  p.pitch.c1 = g.c1;
+  p.pitch.algorithm = vgstw_gains(g.gamma11, g.gamma12, g.gamma13);
+  p.buoyancy.algorithm = vgstw_gains(g.gamma21, g.gamma22, g.gamma23);
+  auto c = SingleLoopController<double>::create(p).value();
+  const auto dive = compute_trim(p.pitch.nominal, -25 * 3.14159265358979 / 180, 0.3).value();
+  const auto climb = compute_trim(p.pitch.nominal, 25 * 3.14159265358979 / 180, 0.3).value();
+  GliderReference<double> ref;
+  ref.pitch.theta_d = climb.theta;
+  ref.buoyancy.m_b_d = climb.m_b;
+  auto x = dive.state();
+  const auto good = c.update(x, ref, 1e-3).u;
+  c.update(x, ref, 0.0);   // refused: flag raised and left raised
+  x[state::omega2] = 0.3;  // a different state, so a rebuilt output would differ
+  ref.buoyancy.m_b_d_dot = 0.05;
+  const auto held = c.update(x, ref, 0.0).u;
+  CHECK(c.fault());
+  CHECK(held[input::w1] == good[input::w1]);
+  CHECK(held[input::u_b] == good[input::u_b]);
+  CHECK(c.pitch().last().w1 == good[input::w1]);
+}

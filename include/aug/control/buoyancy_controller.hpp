@@ -88,9 +88,11 @@ class BuoyancyController {
       return last_.u_b;
     }
     algorithm_.state().set_output_limits(shifted_limits(m_b, u_eq));
-    const bool had_fault = algorithm_.state().fault();
+    // Detect this sample's refusal even when an earlier one left the flag raised (sticky).
+    if (algorithm_.state().fault()) fault_ = true;
+    algorithm_.state().clear_fault();
     const Scalar v = algorithm_.update(out.s2, dt);
-    if (algorithm_.state().fault() && !had_fault) {
+    if (algorithm_.state().fault()) {
       fault_ = true;
       return last_.u_b;
     }

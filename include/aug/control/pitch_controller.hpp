@@ -115,9 +115,11 @@ class PitchController {
       return last_.w1;
     }
     algorithm_.state().set_output_limits(shifted_limits(out.u1_eq, g1));
-    const bool had_fault = algorithm_.state().fault();
+    // Detect this sample's refusal even when an earlier one left the flag raised (sticky).
+    if (algorithm_.state().fault()) fault_ = true;
+    algorithm_.state().clear_fault();
     const Scalar v = algorithm_.update(out.s1, dt);
-    if (algorithm_.state().fault() && !had_fault) {
+    if (algorithm_.state().fault()) {
       fault_ = true;
       return last_.w1;
     }
