@@ -6,6 +6,8 @@ option(AUG_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(AUG_BUILD_APPS "Build the aug_trim / aug_sim executables" ON)
 option(AUG_WITH_SUNDIALS "Build the SUNDIALS CVODE stepper (needed by aug_sim)" ON)
 option(AUG_SANITIZE "Build tests and apps with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(AUG_BUILD_C_API "Build the C interface (static library libaug_c)" ON)
+option(AUG_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -50,6 +52,14 @@ endif()
 
 if(AUG_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+
+if(AUG_BUILD_C_API AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
+  add_subdirectory(capi)
+endif()
+
+if(AUG_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
 endif()
 
 if(AUG_BUILD_TESTS)
