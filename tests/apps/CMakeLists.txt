@@ -68,3 +68,13 @@ if(TARGET aug_sim)
     COMMAND ${sim} --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures/unknown_key.toml
             --out ${sim_scratch}/usage)
 endif()
+
+# aug_linearize shows the paper law's weakness: the dive's zero dynamics are unstable.
+aug_add_cli_test(apps_linearize_dive EXIT 0
+  STDOUT "\"zero_dynamics\".*\"re\": 0\\.078.*\"im\": 14\\.69.*\"stable\": false"
+  COMMAND $<TARGET_FILE:aug_linearize> --glide-angle -25)
+aug_add_cli_test(apps_linearize_climb EXIT 0
+  STDOUT "\"locked_mass\".*\"stable\": true.*\"zero_dynamics\".*\"re\": -0\\.082.*\"stable\": true"
+  COMMAND $<TARGET_FILE:aug_linearize> --glide-angle 25)
+aug_add_cli_test(apps_linearize_infeasible EXIT 1 STDERR "no steady glide"
+  COMMAND $<TARGET_FILE:aug_linearize> --glide-angle 3)

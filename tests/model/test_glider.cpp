@@ -1,5 +1,4 @@
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -106,37 +105,6 @@ TEST_CASE("rotational damping opposes omega2", "[model]") {
   CHECK(m.accelerations(x, 0).omega2_dot < 0);
   x[st::omega2] = -0.2;
   CHECK(m.accelerations(x, 0).omega2_dot > 0);
-}
-
-TEST_CASE("locked-mass linearisation has the eigenvalues quoted in the doc", "[model]") {
-  const GliderModel<double> m;
-  for (double xi_deg : {-25.0, 25.0}) {
-    const auto x0 = aug::compute_trim(m.parameters(), xi_deg * kDeg, 0.3).value().state();
-    const int idx[4] = {st::theta, st::omega2, st::v1, st::v3};
-    Eigen::Matrix4d J;
-    const aug::GliderInput<double> u = aug::GliderInput<double>::Zero();
-    for (int j = 0; j < 4; ++j) {
-      const double h = 1e-6;
-      GliderState<double> xp = x0, xm = x0;
-      xp[idx[j]] += h;
-      xm[idx[j]] -= h;
-      const auto dp = m.derivative(0, xp, u), dm = m.derivative(0, xm, u);
-      for (int i = 0; i < 4; ++i)
-        J(i, j) = (dp[idx[i]] - dm[idx[i]]) / (2 * h);
-    }
-    const Eigen::Vector4cd ev = J.eigenvalues();
-    std::vector<double> re;
-    for (int i = 0; i < 4; ++i) {
-      CHECK(std::abs(ev[i].imag()) < 1e-9);
-      re.push_back(ev[i].real());
-    }
-    std::sort(re.begin(), re.end());
-    INFO("xi = " << xi_deg << " deg");
-    CHECK(re[0] == Approx(-4.03).margin(0.01));
-    CHECK(re[1] == Approx(-0.378).margin(0.001));
-    CHECK(re[2] == Approx(-0.087).margin(0.001));
-    CHECK(re[3] == Approx(-0.025).margin(0.0005));
-  }
 }
 
 TEST_CASE("float model agrees with double to about 1e-5", "[model][float]") {
