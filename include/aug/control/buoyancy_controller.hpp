@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "aug/control/super_twisting_algorithm.hpp"
+#include "aug/control/sliding_channel.hpp"
 
 namespace aug::control {
 
@@ -55,23 +55,22 @@ class BuoyancyController {
     if (!st) return st.error();
     BuoyancyController c;
     c.params_ = p;
-    c.algorithm_ = SuperTwistingAlgorithm<Scalar>::create(p.algorithm).value();
+    c.channel_ =
+        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.algorithm).value());
     return c;
   }
 
   const Params& params() const noexcept { return params_; }
-  SuperTwistingAlgorithm<Scalar>& algorithm() noexcept { return algorithm_; }
-  const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return algorithm_; }
-  Scalar z() const noexcept { return algorithm_.state().z(); }
+  SuperTwistingAlgorithm<Scalar>& algorithm() noexcept { return channel_.algorithm(); }
+  const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return channel_.algorithm(); }
+  Scalar z() const noexcept { return channel_.z(); }
 
   BuoyancyOutput<Scalar> continuous(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar z,
                                     Scalar delta2 = Scalar(0)) const noexcept {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
     if (!prepare(m_b, ref, delta2, out, u_eq)) return out;
-    SuperTwistingAlgorithm<Scalar> alg = algorithm_;
-    alg.state().set_output_limits(shifted_limits(m_b, u_eq));
-    const Derivative<Scalar> d = alg.continuous(out.s2, z);
+    const Derivative<Scalar> d = channel_.evaluate(out.s2, z, shifted_limits(m_b, u_eq));
     out.valid = d.valid;
     out.z_dot = d.z_dot;
     out.u_b = u_eq + d.v;
@@ -83,34 +82,23 @@ class BuoyancyController {
                 Scalar delta2 = Scalar(0)) noexcept {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
+    Scalar v{};
     if (!prepare(m_b, ref, delta2, out, u_eq)) {
-      fault_ = true;
+      channel_.refuse();
       return last_.u_b;
     }
-    algorithm_.state().set_output_limits(shifted_limits(m_b, u_eq));
-    // Detect this sample's refusal even when an earlier one left the flag raised (sticky).
-    if (algorithm_.state().fault()) fault_ = true;
-    algorithm_.state().clear_fault();
-    const Scalar v = algorithm_.update(out.s2, dt);
-    if (algorithm_.state().fault()) {
-      fault_ = true;
-      return last_.u_b;
-    }
+    if (!channel_.step(out.s2, dt, shifted_limits(m_b, u_eq), v)) return last_.u_b;
     out.u_b = u_eq + v;
     last_ = out;
     return out.u_b;
   }
 
   const BuoyancyOutput<Scalar>& last() const noexcept { return last_; }
-  bool fault() const noexcept { return fault_ || algorithm_.state().fault(); }
-  void clear_fault() noexcept {
-    fault_ = false;
-    algorithm_.state().clear_fault();
-  }
+  bool fault() const noexcept { return channel_.fault(); }
+  void clear_fault() noexcept { channel_.clear_fault(); }
   void reset() noexcept {
-    algorithm_.state().reset();
+    channel_.reset();
     last_ = {};
-    fault_ = false;
   }
 
  private:
@@ -126,7 +114,7 @@ class BuoyancyController {
 
   // |u_b| <= u_b_max and the tank capacity, expressed as limits on v = u_b - u_eq.
   OutputLimits<Scalar> shifted_limits(Scalar m_b, Scalar u_eq) const noexcept {
-    OutputLimits<Scalar> l = algorithm_.state().limits();
+    OutputLimits<Scalar> l = channel_.limits();
     const Scalar lo = m_b <= params_.m_b_min ? Scalar(0) : -params_.u_b_max;
     const Scalar hi = m_b >= params_.m_b_max ? Scalar(0) : params_.u_b_max;
     l.v_min = lo - u_eq;
@@ -135,9 +123,8 @@ class BuoyancyController {
   }
 
   Params params_{};
-  SuperTwistingAlgorithm<Scalar> algorithm_{};
+  detail::SlidingChannel<Scalar> channel_{};
   BuoyancyOutput<Scalar> last_{};
-  bool fault_ = false;
 };
 
 }  // namespace aug::control

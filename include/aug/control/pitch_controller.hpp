@@ -7,7 +7,7 @@
 
 #include <limits>
 
-#include "aug/control/super_twisting_algorithm.hpp"
+#include "aug/control/sliding_channel.hpp"
 #include "aug/model/glider.hpp"
 
 namespace aug::control {
@@ -78,15 +78,16 @@ class PitchController {
     PitchController c;
     c.params_ = p;
     c.model_ = GliderModel<Scalar>(p.nominal);
-    c.algorithm_ = SuperTwistingAlgorithm<Scalar>::create(p.algorithm).value();
+    c.channel_ =
+        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.algorithm).value());
     return c;
   }
 
   const Params& params() const noexcept { return params_; }
   /// The super-twisting algorithm and its integral z (readable, settable, resettable).
-  SuperTwistingAlgorithm<Scalar>& algorithm() noexcept { return algorithm_; }
-  const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return algorithm_; }
-  Scalar z() const noexcept { return algorithm_.state().z(); }
+  SuperTwistingAlgorithm<Scalar>& algorithm() noexcept { return channel_.algorithm(); }
+  const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return channel_.algorithm(); }
+  Scalar z() const noexcept { return channel_.z(); }
 
   /// Continuous form at integral value z: w1 and dz/dt, for a simulator integrating z.
   /// `delta1` is used only with known_disturbance.
@@ -95,9 +96,7 @@ class PitchController {
     PitchOutput<Scalar> out;
     Scalar g1{};
     if (!prepare(x, ref, delta1, out, g1)) return out;
-    SuperTwistingAlgorithm<Scalar> alg = algorithm_;  // copy: the limits depend on x
-    alg.state().set_output_limits(shifted_limits(out.u1_eq, g1));
-    const Derivative<Scalar> d = alg.continuous(out.s1, z);
+    const Derivative<Scalar> d = channel_.evaluate(out.s1, z, shifted_limits(out.u1_eq, g1));
     out.valid = d.valid;
     out.z_dot = d.z_dot;
     out.w1 = to_w1(d.v, out.u1_eq, g1);
@@ -110,19 +109,12 @@ class PitchController {
                 Scalar delta1 = Scalar(0)) noexcept {
     PitchOutput<Scalar> out;
     Scalar g1{};
+    Scalar v{};
     if (!prepare(x, ref, delta1, out, g1)) {
-      fault_ = true;
+      channel_.refuse();
       return last_.w1;
     }
-    algorithm_.state().set_output_limits(shifted_limits(out.u1_eq, g1));
-    // Detect this sample's refusal even when an earlier one left the flag raised (sticky).
-    if (algorithm_.state().fault()) fault_ = true;
-    algorithm_.state().clear_fault();
-    const Scalar v = algorithm_.update(out.s1, dt);
-    if (algorithm_.state().fault()) {
-      fault_ = true;
-      return last_.w1;
-    }
+    if (!channel_.step(out.s1, dt, shifted_limits(out.u1_eq, g1), v)) return last_.w1;
     out.w1 = to_w1(v, out.u1_eq, g1);
     last_ = out;
     return out.w1;
@@ -130,15 +122,11 @@ class PitchController {
 
   /// The last accepted sample (w1, s1, u1_eq).
   const PitchOutput<Scalar>& last() const noexcept { return last_; }
-  bool fault() const noexcept { return fault_ || algorithm_.state().fault(); }
-  void clear_fault() noexcept {
-    fault_ = false;
-    algorithm_.state().clear_fault();
-  }
+  bool fault() const noexcept { return channel_.fault(); }
+  void clear_fault() noexcept { channel_.clear_fault(); }
   void reset() noexcept {
-    algorithm_.state().reset();
+    channel_.reset();
     last_ = {};
-    fault_ = false;
   }
 
   /// s1 = c1 e1 + e1_dot.
@@ -171,7 +159,7 @@ class PitchController {
 
   // |w1| <= w1_max expressed as limits on v (w1 decreases with v).
   OutputLimits<Scalar> shifted_limits(Scalar u1_eq, Scalar g1) const noexcept {
-    OutputLimits<Scalar> l = algorithm_.state().limits();  // keeps the configured z_max
+    OutputLimits<Scalar> l = channel_.limits();  // keeps the configured z_max
     const Scalar k = params_.input_gain == InputGain::normalised ? g1 : Scalar(1);  // > 0
     l.v_min = k * (u1_eq - params_.w1_max);
     l.v_max = k * (u1_eq + params_.w1_max);
@@ -180,9 +168,8 @@ class PitchController {
 
   Params params_{};
   GliderModel<Scalar> model_{};
-  SuperTwistingAlgorithm<Scalar> algorithm_{};
+  detail::SlidingChannel<Scalar> channel_{};
   PitchOutput<Scalar> last_{};
-  bool fault_ = false;
 };
 
 }  // namespace aug::control

@@ -25,15 +25,16 @@ Eigen::Matrix<double, N, N> numerical_jacobian(F&& f, const Eigen::Matrix<double
   return J;
 }
 
-/// Mass locked (w1 = 0, r_p1_dot = 0, m_b fixed): states [theta, omega2, v1, v3].
-inline Eigen::Matrix4d locked_mass_jacobian(const GliderModel<double>& m,
-                                            const GliderState<double>& trim) {
-  const int idx[4] = {state::theta, state::omega2, state::v1, state::v3};
+/// Jacobian of the 4 states `idx` of the glider's derivative, the other states held at `trim`
+/// and the input chosen by `input(x)`.
+template <class Input>
+Eigen::Matrix4d reduced_jacobian(const GliderModel<double>& m, const GliderState<double>& trim,
+                                 const int (&idx)[4], Input&& input) {
   auto f = [&](const Eigen::Vector4d& y) {
     GliderState<double> x = trim;
     for (int i = 0; i < 4; ++i)
       x[idx[i]] = y[i];
-    const GliderState<double> dx = m.derivative(0, x, GliderInput<double>::Zero());
+    const GliderState<double> dx = m.derivative(0, x, input(x));
     Eigen::Vector4d d;
     for (int i = 0; i < 4; ++i)
       d[i] = dx[idx[i]];
@@ -45,27 +46,23 @@ inline Eigen::Matrix4d locked_mass_jacobian(const GliderModel<double>& m,
   return numerical_jacobian<4>(f, y0);
 }
 
+/// Mass locked (w1 = 0, r_p1_dot = 0, m_b fixed): states [theta, omega2, v1, v3].
+inline Eigen::Matrix4d locked_mass_jacobian(const GliderModel<double>& m,
+                                            const GliderState<double>& trim) {
+  const int idx[4] = {state::theta, state::omega2, state::v1, state::v3};
+  return reduced_jacobian(m, trim, idx,
+                          [](const GliderState<double>&) { return GliderInput<double>::Zero(); });
+}
+
 /// Zero dynamics of the pitch output under the acceleration input: theta = theta_trim and
 /// omega2 = 0 held by w1 = f1 / g1; states [v1, v3, r_p1, r_p1_dot] (m_b fixed).
 inline Eigen::Matrix4d pitch_zero_dynamics_jacobian(const GliderModel<double>& m,
                                                     const GliderState<double>& trim) {
   const int idx[4] = {state::v1, state::v3, state::r_p1, state::r_p1_dot};
-  auto f = [&](const Eigen::Vector4d& y) {
-    GliderState<double> x = trim;
-    for (int i = 0; i < 4; ++i)
-      x[idx[i]] = y[i];
+  return reduced_jacobian(m, trim, idx, [&](const GliderState<double>& x) {
     const PitchSplit<double> split = m.pitch_split(x);
-    const double w1 = split.f1 / split.g1;  // keeps omega2_dot = 0
-    const GliderState<double> dx = m.derivative(0, x, GliderInput<double>(w1, 0.0));
-    Eigen::Vector4d d;
-    for (int i = 0; i < 4; ++i)
-      d[i] = dx[idx[i]];
-    return d;
-  };
-  Eigen::Vector4d y0;
-  for (int i = 0; i < 4; ++i)
-    y0[i] = trim[idx[i]];
-  return numerical_jacobian<4>(f, y0);
+    return GliderInput<double>(split.f1 / split.g1, 0.0);  // keeps omega2_dot = 0
+  });
 }
 
 }  // namespace aug

@@ -1,0 +1,59 @@
+#pragma once
+// One sliding-mode channel: a super-twisting algorithm whose output limits are recomputed every
+// sample (an actuator limit on u_eq + v is a limit on v that moves with u_eq), with a sticky
+// fault flag. Shared by the pitch and buoyancy controllers.
+
+#include "aug/control/super_twisting_algorithm.hpp"
+
+namespace aug::control::detail {
+
+template <class Scalar>
+class SlidingChannel {
+ public:
+  SlidingChannel() = default;
+  explicit SlidingChannel(const SuperTwistingAlgorithm<Scalar>& a) noexcept : algorithm_(a) {}
+
+  /// Continuous form at integral z within `limits` (the object is not changed).
+  Derivative<Scalar> evaluate(Scalar s, Scalar z,
+                              const OutputLimits<Scalar>& limits) const noexcept {
+    SuperTwistingAlgorithm<Scalar> alg = algorithm_;
+    alg.state().set_output_limits(limits);
+    return alg.continuous(s, z);
+  }
+
+  /// Sampled step within `limits`. False when the algorithm refused the sample (z unchanged);
+  /// detected even when an earlier refusal left the flag raised.
+  bool step(Scalar s, Scalar dt, const OutputLimits<Scalar>& limits, Scalar& v) noexcept {
+    auto& st = algorithm_.state();
+    st.set_output_limits(limits);
+    if (st.fault()) fault_ = true;  // keep an earlier refusal visible
+    st.clear_fault();
+    v = algorithm_.update(s, dt);
+    if (st.fault()) fault_ = true;
+    return !st.fault();
+  }
+
+  /// Marks a refused sample (e.g. a non-finite measurement seen by the controller).
+  void refuse() noexcept { fault_ = true; }
+
+  SuperTwistingAlgorithm<Scalar>& algorithm() noexcept { return algorithm_; }
+  const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return algorithm_; }
+  Scalar z() const noexcept { return algorithm_.state().z(); }
+  /// Limits as configured (z_max); v_min/v_max are overwritten every sample.
+  OutputLimits<Scalar> limits() const noexcept { return algorithm_.state().limits(); }
+  bool fault() const noexcept { return fault_ || algorithm_.state().fault(); }
+  void clear_fault() noexcept {
+    fault_ = false;
+    algorithm_.state().clear_fault();
+  }
+  void reset() noexcept {
+    algorithm_.state().reset();
+    fault_ = false;
+  }
+
+ private:
+  SuperTwistingAlgorithm<Scalar> algorithm_{};
+  bool fault_ = false;
+};
+
+}  // namespace aug::control::detail
