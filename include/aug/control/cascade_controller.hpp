@@ -67,8 +67,10 @@ class CascadeController {
     CascadeController c;
     c.p_ = p;
     c.model_ = GliderModel<Scalar>(p.nominal);
-    c.outer_ = SuperTwistingAlgorithm<Scalar>::create(p.outer).value();
-    c.inner_ = SuperTwistingAlgorithm<Scalar>::create(p.inner).value();
+    c.outer_ =
+        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.outer).value());
+    c.inner_ =
+        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.inner).value());
     c.filter_ = CommandFilter<Scalar>(p.filter);
     c.buoyancy_ = BuoyancyController<Scalar>::create(p.buoyancy).value();
     return c;
@@ -78,25 +80,24 @@ class CascadeController {
   ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref, Scalar dt,
                                const KnownDisturbance<Scalar>& d = {}) noexcept {
     ControlSample<Scalar> out;
-    out.z1 = outer_.state().z();
+    out.z1 = outer_.z();
     out.z2 = buoyancy_.z();
     Outer o;
     if (!finite_inputs(x, ref) || !aug::detail::is_finite(dt) || !(dt > Scalar(0))) {
       fault_ = true;
-      out.u = last_u_;
-      out.valid = false;
-      return out;
+      return hold(out);
     }
     if (!started_) {
       filter_state_ = {x[state::r_p1], Scalar(0)};
       started_ = true;
     }
     outer_equivalent(x, ref.pitch, o);
-    outer_.state().set_output_limits(outer_limits(o));
-    const Scalar r_c = o.r_command(outer_.update(o.s1, dt));
+    Scalar v_outer{}, v_inner{};
+    if (!outer_.step(o.s1, dt, outer_limits(o), v_outer)) return hold(out);
+    const Scalar r_c = o.r_command(v_outer);
     const Inner in = inner_equivalent(x, filter_state_, r_c);
-    inner_.state().set_output_limits(inner_limits(in.u_eq));
-    const Scalar w1 = in.u_eq + inner_.update(in.s_r, dt);
+    if (!inner_.step(in.s_r, dt, inner_limits(in.u_eq), v_inner)) return hold(out);
+    const Scalar w1 = in.u_eq + v_inner;
     filter_state_ = filter_.step(filter_state_, r_c, dt);
     out.u[input::w1] = w1;
     out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
@@ -122,14 +123,11 @@ class CascadeController {
     }
     Outer o;
     outer_equivalent(x, ref.pitch, o);
-    SuperTwistingAlgorithm<Scalar> outer = outer_, inner = inner_;
-    outer.state().set_output_limits(outer_limits(o));
-    const Derivative<Scalar> dv = outer.continuous(o.s1, y[0]);
+    const Derivative<Scalar> dv = outer_.evaluate(o.s1, y[0], outer_limits(o));
     const Scalar r_c = o.r_command(dv.v);
     const FilterState<Scalar> fs{y[3], y[4]};
     const Inner in = inner_equivalent(x, fs, r_c);
-    inner.state().set_output_limits(inner_limits(in.u_eq));
-    const Derivative<Scalar> di = inner.continuous(in.s_r, y[2]);
+    const Derivative<Scalar> di = inner_.evaluate(in.s_r, y[2], inner_limits(in.u_eq));
     const BuoyancyOutput<Scalar> b =
         buoyancy_.continuous(x[state::m_b], ref.buoyancy, y[1], d.delta2);
     out.u << in.u_eq + di.v, b.u_b;
@@ -149,8 +147,7 @@ class CascadeController {
   }
   Integrals integrals() const noexcept {
     Integrals y;
-    y << outer_.state().z(), buoyancy_.z(), inner_.state().z(), filter_state_.r,
-        filter_state_.r_dot;
+    y << outer_.z(), buoyancy_.z(), inner_.z(), filter_state_.r, filter_state_.r_dot;
     return y;
   }
   /// The current filtered mass-position reference (sampled form) [m].
@@ -158,11 +155,18 @@ class CascadeController {
   Scalar mass_command() const noexcept { return last_r_c_; }
 
   bool fault() const noexcept {
-    return fault_ || outer_.state().fault() || inner_.state().fault() || buoyancy_.fault();
+    return fault_ || outer_.fault() || inner_.fault() || buoyancy_.fault();
+  }
+  /// Clears the fault flags; integrals and filter are kept.
+  void clear_fault() noexcept {
+    fault_ = false;
+    outer_.clear_fault();
+    inner_.clear_fault();
+    buoyancy_.clear_fault();
   }
   void reset() noexcept {
-    outer_.state().reset();
-    inner_.state().reset();
+    outer_.reset();
+    inner_.reset();
     buoyancy_.reset();
     filter_state_ = {};
     started_ = false;
@@ -200,7 +204,7 @@ class CascadeController {
 
   // The rail |r_c| <= r_p1_max as limits on v = q + D (r_c - r_p1) (D < 0 flips the order).
   OutputLimits<Scalar> outer_limits(const Outer& o) const noexcept {
-    OutputLimits<Scalar> l = outer_.state().limits();
+    OutputLimits<Scalar> l = outer_.limits();
     const Scalar a = o.q + o.D * (p_.r_p1_max - o.r_p1), b = o.q + o.D * (-p_.r_p1_max - o.r_p1);
     l.v_min = a < b ? a : b;
     l.v_max = a < b ? b : a;
@@ -214,10 +218,17 @@ class CascadeController {
   }
 
   OutputLimits<Scalar> inner_limits(Scalar u_eq) const noexcept {
-    OutputLimits<Scalar> l = inner_.state().limits();
+    OutputLimits<Scalar> l = inner_.limits();
     l.v_min = -p_.w1_max - u_eq;
     l.v_max = p_.w1_max - u_eq;
     return l;
+  }
+
+  // A refused sample: the last commands are held, nothing else changes.
+  ControlSample<Scalar> hold(ControlSample<Scalar>& out) const noexcept {
+    out.u = last_u_;
+    out.valid = false;
+    return out;
   }
 
   static bool finite_inputs(const State& x, const GliderReference<Scalar>& r) noexcept {
@@ -231,7 +242,7 @@ class CascadeController {
 
   Params p_{};
   GliderModel<Scalar> model_{};
-  SuperTwistingAlgorithm<Scalar> outer_{}, inner_{};
+  detail::SlidingChannel<Scalar> outer_{}, inner_{};
   CommandFilter<Scalar> filter_{};
   BuoyancyController<Scalar> buoyancy_{};
   FilterState<Scalar> filter_state_{};

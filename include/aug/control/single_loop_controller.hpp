@@ -106,6 +106,11 @@ class SingleLoopController {
   }
 
   bool fault() const noexcept { return pitch_.fault() || buoyancy_.fault(); }
+  /// Clears the fault flags; the integrals are kept.
+  void clear_fault() noexcept {
+    pitch_.clear_fault();
+    buoyancy_.clear_fault();
+  }
   void reset() noexcept {
     pitch_.reset();
     buoyancy_.reset();
