@@ -1,5 +1,7 @@
 // aug_sim: closed-loop simulation of the glider scenarios, writing one CSV trace per
 // (scenario, controller) and a metrics table. See README "aug_sim".
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -65,9 +67,10 @@ void check_output_dir(const fs::path& dir) {
   if (ec || !fs::is_directory(dir))
     throw std::runtime_error("output folder " + dir.string() +
                              " cannot be created: " + (ec ? ec.message() : "not a directory"));
-  const fs::path probe = dir / ".aug_sim_write_test";
+  // A fresh name opened exclusively ("x"): never truncates a file of the user's.
+  const fs::path probe = dir / (".aug_sim_write_test." + std::to_string(::getpid()));
   {
-    std::FILE* f = std::fopen(probe.c_str(), "wb");
+    std::FILE* f = std::fopen(probe.c_str(), "wbx");
     if (!f) throw std::runtime_error("output folder " + dir.string() + " is not writable");
     std::fclose(f);
   }

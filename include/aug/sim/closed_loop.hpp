@@ -162,7 +162,8 @@ RunResult simulate(const GliderParameters<double>& plant_params, Loop& loop,
   const Hydrodynamics<double> nominal = plant_params.hydro;
   std::size_t next_event = 0;
   const double Ts = o.sample_time;
-  const long n = static_cast<long>(std::llround(o.duration / Ts));
+  // Samples 0..n with n Ts <= duration (never past it; 1e-9 absorbs the rounding of 60 / 0.001).
+  const long n = static_cast<long>(std::floor(o.duration / Ts + 1e-9));
   const bool known = o.disturbance_known_to_controller;
 
   if (o.mode == Mode::sampled) {
