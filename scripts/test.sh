@@ -8,7 +8,7 @@ sanitize=1
 [ "${1:-}" = "--no-sanitize" ] && sanitize=0
 jobs=$(nproc 2>/dev/null || echo 2)
 
-bash scripts/install-deps.sh --plots
+bash scripts/install-deps.sh --plots --embedded
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAUG_BUILD_TESTS=ON -DAUG_BUILD_APPS=ON -DAUG_SANITIZE=OFF
 cmake --build build -j"$jobs"
