@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Install the Debian packages aug needs, only those missing (idempotent).
-# Usage: scripts/install-deps.sh [--plots] [--embedded]
+# Usage: scripts/install-deps.sh [--plots] [--embedded] [--bench]
 #   --plots     also python3-matplotlib (the figure tool)
 #   --embedded  also the arm-none-eabi cross toolchain (the microcontroller build test)
+#   --bench     also libbenchmark-dev and hyperfine (scripts/bench.sh)
 set -euo pipefail
 
 pkgs=(cmake g++ make libeigen3-dev libsundials-dev catch2 libtomlplusplus-dev libcli11-dev
@@ -10,8 +11,9 @@ pkgs=(cmake g++ make libeigen3-dev libsundials-dev catch2 libtomlplusplus-dev li
 for arg in "$@"; do
   case "$arg" in
     --plots) pkgs+=(python3-matplotlib) ;;
-    --embedded) pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi) ;;
-    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    --embedded) pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi) ;;
+    --bench) pkgs+=(libbenchmark-dev hyperfine) ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
     *) echo "install-deps.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done

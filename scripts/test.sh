@@ -18,5 +18,5 @@ if [ "$sanitize" -eq 1 ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAUG_SANITIZE=ON
   cmake --build build-asan -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'format_check|package_'
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'format_check|package_|embedded_'
 fi
