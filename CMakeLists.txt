@@ -75,9 +75,14 @@ install(TARGETS aug EXPORT augTargets)
 install(EXPORT augTargets NAMESPACE aug:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aug)
 configure_package_config_file(cmake/augConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/augConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aug)
-# header-only: the package does not depend on the compiler's architecture
+# Header-only unless the C interface (a static library) is part of the package.
+if(TARGET aug_c)
+  set(aug_arch_option "")
+else()
+  set(aug_arch_option ARCH_INDEPENDENT)
+endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/augConfigVersion.cmake
-                                 COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+                                 COMPATIBILITY SameMajorVersion ${aug_arch_option})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/augConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/augConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aug)

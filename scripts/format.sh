@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 cf=$(command -v clang-format-14 || command -v clang-format)
 git ls-files --cached --others --exclude-standard -- 'include/*.hpp' 'include/*.h' 'apps/*.cpp' \
   'apps/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'tests/*.c' 'bench/*.cpp' 'embedded/*.cpp' 'embedded/*.c' \
-  'embedded/*.h' | xargs -r "$cf" --style=file -i
+  'embedded/*.h' 'capi/*.cpp' 'capi/*.h' 'tests/*.h' | xargs -r "$cf" --style=file -i

@@ -1,6 +1,9 @@
 // A downstream project using the installed package: compute a trim and check it is steady.
 #include <aug/aug.hpp>
 #include <cstdio>
+#ifdef AUG_CONSUMER_WITH_C_API
+#include <aug/aug_c.h>
+#endif
 
 int main() {
   const aug::GliderParameters<double> params;
@@ -10,5 +13,11 @@ int main() {
   const auto dx = model.derivative(0.0, trim.value().state(), aug::GliderInput<double>::Zero());
   const double residual = dx.head<aug::state::dynamic_size>().cwiseAbs().maxCoeff();
   std::printf("aug %s: trim residual %g\n", AUG_VERSION_STRING, residual);
+#ifdef AUG_CONSUMER_WITH_C_API
+  float x[AUG_STATE_SIZE];
+  aug_error err;
+  if (aug_trim_f(-0.436332f, 0.3f, x, &err) != AUG_OK) return 1;
+  std::printf("aug_c: trim theta %g\n", double(x[0]));
+#endif
   return residual < 1e-10 ? 0 : 1;
 }
