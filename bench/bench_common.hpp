@@ -1,0 +1,113 @@
+#pragma once
+// Shared set-up of the benchmarks: the nominal scenario's controllers built in code (the values of
+// data/scenarios/nominal.toml) and a recorded closed-loop trajectory to feed the kernels, so that
+// every iteration sees a realistic state (branches of sign(), limits and saturations as in a run).
+
+#include <cstddef>
+#include <vector>
+
+#include "aug/control/cascade_controller.hpp"
+#include "aug/control/single_loop_controller.hpp"
+#include "aug/control/table3_gains.hpp"
+#include "aug/model/trim.hpp"
+#include "aug/sim/closed_loop.hpp"
+
+namespace aug_bench {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// [cascade.stw] / [cascade.vgstw] of nominal.toml with its [actuators].
+template <class S>
+aug::control::CascadeParams<S> cascade_params(bool vgstw) {
+  using aug::control::Algorithm;
+  aug::control::CascadeParams<S> p;
+  p.c1 = S(0.8);
+  p.c_r = S(10);
+  p.filter.omega_f = S(4);
+  p.filter.zeta = S(1);
+  p.r_p1_max = S(0.9 * 0.1);
+  p.filter.rate_max = S(0.05);
+  p.w1_max = S(4);
+  p.nominal = aug::GliderParameters<S>{};
+  if (vgstw) {
+    p.outer = aug::control::vgstw_gains(S(1), S(0.1), S(1));
+    p.inner = aug::control::vgstw_gains(S(4), S(16), S(1));
+    p.buoyancy.algorithm = aug::control::vgstw_gains(S(0.85), S(0.7), S(1));
+  } else {
+    p.outer.kind = p.inner.kind = p.buoyancy.algorithm.kind = Algorithm::stw;
+    p.outer.stw.k1 = S(1);
+    p.outer.stw.k2 = S(0.05);
+    p.inner.stw.k1 = S(4);
+    p.inner.stw.k2 = S(8);
+    p.buoyancy.algorithm.stw.k1 = S(0.85);
+    p.buoyancy.algorithm.stw.k2 = S(0.35);
+  }
+  p.buoyancy.u_b_max = S(0.025);
+  p.buoyancy.m_b_min = S(0);
+  p.buoyancy.m_b_max = S(2);
+  return p;
+}
+
+/// [controllers.stw] / [controllers.vgstw] of nominal.toml: the paper's single loop, Table 3.
+template <class S>
+aug::control::SingleLoopParams<S> single_loop_params(bool vgstw) {
+  const auto g = aug::control::table3<S>(aug::control::PaperScenario::nominal);
+  aug::control::SingleLoopParams<S> p;
+  p.pitch.c1 = g.c1;
+  p.pitch.nominal = aug::GliderParameters<S>{};
+  if (vgstw) {
+    p.pitch.algorithm = aug::control::vgstw_gains(g.gamma11, g.gamma12, g.gamma13);
+    p.buoyancy.algorithm = aug::control::vgstw_gains(g.gamma21, g.gamma22, g.gamma23);
+  } else {
+    p.pitch.algorithm = aug::control::stw_gains(g.gamma11, g.gamma12);
+    p.buoyancy.algorithm = aug::control::stw_gains(g.gamma21, g.gamma22);
+  }
+  return p;
+}
+
+/// The nominal manoeuvre's start state and references (-25 deg dive to the +25 deg climb trim).
+template <class S>
+struct Manoeuvre {
+  aug::GliderState<S> x0 = aug::GliderState<S>::Zero();
+  aug::control::GliderReference<S> ref{};
+
+  Manoeuvre() {
+    const aug::GliderParameters<S> p{};
+    x0 = aug::compute_trim(p, S(-25 * kDeg), S(0.3)).value().state();
+    const auto xr = aug::compute_trim(p, S(25 * kDeg), S(0.3)).value();
+    ref.pitch.theta_d = xr.theta;
+    ref.buoyancy.m_b_d = xr.m_b;
+  }
+};
+
+/// States of the nominal cascade (STW) run, every `stride` samples of Ts = 1 ms from t = 0:
+/// the transient and the settled glide, as the kernels see them in a simulation.
+inline std::vector<aug::GliderState<double>> nominal_trajectory(std::size_t count = 1024,
+                                                                int stride = 20) {
+  const Manoeuvre<double> m;
+  auto loop =
+      aug::control::CascadeController<double>::create(cascade_params<double>(false)).value();
+  aug::sim::ClosedLoopOptions o;
+  o.duration = 1e-3 * double(count) * stride;
+  o.envelope.alpha_max = 20 * kDeg;
+  std::vector<aug::GliderState<double>> states;
+  states.reserve(count + 1);
+  long k = 0;
+  aug::sim::simulate(aug::GliderParameters<double>{}, loop, m.x0, m.ref, o,
+                     aug::sim::Rk4PlantIntegrator{1}, [&](const aug::sim::TraceRow& r) {
+                       if (k++ % stride == 0 && states.size() < count) states.push_back(r.x);
+                     });
+  return states;
+}
+
+template <class S>
+std::vector<aug::GliderState<S>> trajectory_as() {
+  static const std::vector<aug::GliderState<double>> states = nominal_trajectory();
+  std::vector<aug::GliderState<S>> out;
+  out.reserve(states.size());
+  for (const auto& x : states)
+    out.push_back(x.cast<S>());
+  return out;
+}
+
+}  // namespace aug_bench
