@@ -168,7 +168,7 @@ void run_scenario(const sim::Scenario& sc, const fs::path& out_dir, int thin,
     rec.controller = name;
     runs.push_back(std::move(rec));
     apps::write_file_atomically(out_dir / (sc.name + "_" + name + ".csv"),
-                                apps::trace_csv(rows, thin));
+                                [&](std::ofstream& f) { apps::write_trace_csv(f, rows, thin); });
   };
   if (sc.structure == sim::Structure::paper) {
     for (const auto& spec : sc.controllers) {
@@ -305,7 +305,7 @@ int main(int argc, char** argv) {
   try {
     for (const auto& sc : loaded)
       run_scenario(sc, out_dir, thin, runs, rows);
-    apps::write_file_atomically(fs::path(out_dir) / "metrics.csv", metrics_csv(runs));
+    apps::write_text_atomically(fs::path(out_dir) / "metrics.csv", metrics_csv(runs));
   } catch (const std::exception& e) {
     std::cerr << "aug_sim: " << e.what() << "\n";
     return kExitRunFailed;

@@ -21,21 +21,22 @@ inline void append_number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-/// Writes `content` to `path` atomically (temporary file in the same folder, then rename).
-inline void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+/// Writes a file atomically: `write(std::ofstream&)` fills a temporary file in the same folder,
+/// which is renamed to `path` only when complete and flushed without error.
+template <class Write>
+void write_file_atomically(const std::filesystem::path& path, Write&& write) {
   const std::filesystem::path tmp = path.string() + ".partial";
+  std::error_code ec;
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error("cannot write " + tmp.string());
-    f.write(content.data(), static_cast<std::streamsize>(content.size()));
+    write(f);
     f.close();
     if (!f) {
-      std::error_code ec;
       std::filesystem::remove(tmp, ec);
       throw std::runtime_error("failed writing " + tmp.string());
     }
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
@@ -43,16 +44,24 @@ inline void write_file_atomically(const std::filesystem::path& path, const std::
   }
 }
 
+inline void write_text_atomically(const std::filesystem::path& path, const std::string& content) {
+  write_file_atomically(path, [&](std::ofstream& f) {
+    f.write(content.data(), static_cast<std::streamsize>(content.size()));
+  });
+}
+
 constexpr const char* kTraceHeader =
     "t,theta,omega2,v1,v3,r_p1,r_p1_dot,m_b,x,z,m_em,alpha,xi,V,theta_ref,m_em_ref,w1,u_b,delta1,"
     "delta2,s1,s2,z1,z2";
 
-/// The trace as CSV text; every `thin`-th row (the last row is always kept).
-inline std::string trace_csv(const std::vector<sim::TraceRow>& rows, int thin = 1) {
-  std::string out;
-  out.reserve(rows.size() / std::size_t(thin) * 24 * 20 + 256);
-  out += kTraceHeader;
-  out += '\n';
+/// Streams the trace as CSV into `out` through a reused buffer of about 1 MB (a long trace is
+/// never held as one string); every `thin`-th row, the last row always kept.
+inline void write_trace_csv(std::ostream& out, const std::vector<sim::TraceRow>& rows,
+                            int thin = 1) {
+  std::string buf;
+  buf.reserve(std::size_t(1) << 20);
+  buf += kTraceHeader;
+  buf += '\n';
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (k % std::size_t(thin) != 0 && k + 1 != rows.size()) continue;
     const sim::TraceRow& r = rows[k];
@@ -62,13 +71,17 @@ inline std::string trace_csv(const std::vector<sim::TraceRow>& rows, int thin = 
                              r.delta1, r.delta2, r.s1,        r.s2,       r.z1,   r.z2};
     bool first = true;
     for (double v : values) {
-      if (!first) out += ',';
+      if (!first) buf += ',';
       first = false;
-      append_number(out, v);
+      append_number(buf, v);
     }
-    out += '\n';
+    buf += '\n';
+    if (buf.size() > (std::size_t(1) << 20) - 1024) {
+      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+      buf.clear();
+    }
   }
-  return out;
+  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
 }
 
 }  // namespace aug::apps

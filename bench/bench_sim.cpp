@@ -3,6 +3,7 @@
 // recorder stores into a pre-reserved vector (as aug_sim does) or only counts. Plus what aug_sim
 // does around a run: parsing the scenario file, the metrics, the CSV text of a trace.
 #include <benchmark/benchmark.h>
+#include <sstream>
 
 #include <string>
 #include <vector>
@@ -110,9 +111,10 @@ void trace_csv(benchmark::State& st) {
   const auto rows = nominal_trace();
   std::size_t bytes = 0;
   for (auto _ : st) {
-    const std::string text = aug::apps::trace_csv(rows, 1);
-    bytes = text.size();
-    benchmark::DoNotOptimize(text.data());
+    std::ostringstream out;
+    aug::apps::write_trace_csv(out, rows, 1);
+    bytes = std::size_t(out.tellp());
+    benchmark::DoNotOptimize(bytes);
   }
   st.SetItemsProcessed(st.iterations() * long(rows.size()));
   st.SetBytesProcessed(st.iterations() * long(bytes));

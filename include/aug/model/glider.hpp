@@ -84,7 +84,10 @@ class GliderModel {
     // Moving-mass momentum (the paper's Eq. 16 misses r_p1_dot and the r_p3 omega2 term).
     const Scalar P_p1 = m_p * (v1 + r_p1_dot + r_p3 * omega2);
     const Scalar P_p3 = m_p * (v3 - r_p1 * omega2);
-    const Scalar sa = sin(a), ca = cos(a), st = sin(theta), ct = cos(theta);
+    // sin/cos(alpha) straight from the velocity (alpha = atan2(v3, v1)); alpha = 0 at rest.
+    const Scalar V = std::sqrt(V2);
+    const Scalar sa = V > Scalar(0) ? v3 / V : Scalar(0), ca = V > Scalar(0) ? v1 / V : Scalar(1);
+    const Scalar st = sin(theta), ct = cos(theta);
 
     BodyForces<Scalar> f;
     f.X1 = -mass3 * v3 * omega2 - P_p3 * omega2 - m_em0 * g * st + L * sa - D * ca;

@@ -276,6 +276,12 @@ class CvodeStepper {
   };
 
   static void set_flag_name(CvodeResult& r) noexcept {
+    // The common successes without CVodeGetReturnFlagName, which mallocs (no heap per sample).
+    if (r.flag == CV_SUCCESS || r.flag == CV_TSTOP_RETURN) {
+      std::snprintf(r.flag_name, sizeof r.flag_name, "%s",
+                    r.flag == CV_SUCCESS ? "CV_SUCCESS" : "CV_TSTOP_RETURN");
+      return;
+    }
     char* name = CVodeGetReturnFlagName(r.flag);  // malloc'ed by SUNDIALS 6: ours to free
     if (name) {
       std::snprintf(r.flag_name, sizeof r.flag_name, "%s", name);

@@ -21,6 +21,7 @@ struct Disturbance {
     return a2 * x[state::m_b] * std::sin(omega * t);
   }
   GliderInput<double> input(double t, const GliderState<double>& x) const noexcept {
+    if (a1 == 0.0 && a2 == 0.0) return GliderInput<double>::Zero();  // no sin() per evaluation
     return GliderInput<double>(delta1(t, x), delta2(t, x));
   }
 };
