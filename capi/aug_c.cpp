@@ -222,6 +222,13 @@ void write_u(const ControlSample<F>& s, float* u_out) noexcept {
   u_out[AUG_U_B] = s.u[aug::input::u_b];
 }
 
+// The loop gains of an algorithm preset (stw: k3 = 0).
+aug_loop_gains gains_of(const aug::control::AlgorithmParams<float>& a) {
+  return a.kind == aug::control::Algorithm::stw
+             ? loop(a.stw.k1, a.stw.k2, F(0))
+             : loop(a.generalized.k1, a.generalized.k2, a.generalized.k3);
+}
+
 }  // namespace
 
 extern "C" {
@@ -272,26 +279,24 @@ void aug_cascade_defaults(aug_algorithm algorithm, aug_cascade_params* out) {
   if (!out) return;
   aug_cascade_params p{};
   p.algorithm = raw(algorithm) == AUG_ALGORITHM_STW ? AUG_ALGORITHM_STW : AUG_ALGORITHM_GENERALIZED;
+  // The C++ preset (table3_gains.hpp, designed_cascade), field by field.
+  const auto d = aug::control::designed_cascade<float>(p.algorithm == AUG_ALGORITHM_STW
+                                                           ? aug::control::Algorithm::stw
+                                                           : aug::control::Algorithm::generalized);
   p.discretisation = AUG_DISCRETISATION_EXPLICIT;
-  p.c1 = F(0.8);
-  p.c_r = F(10);
-  p.filter_omega = F(4);
-  p.filter_zeta = F(1);
-  p.r_p1_max = F(0.09);
-  p.rate_max = F(0.05);
-  p.w1_max = F(4);
-  if (p.algorithm == AUG_ALGORITHM_STW) {
-    p.outer = loop(F(1), F(0.05), F(0));
-    p.inner = loop(F(4), F(8), F(0));
-    p.buoyancy = loop(F(0.85), F(0.35), F(0));
-  } else {
-    p.outer = loop(F(1), F(0.1), F(1));
-    p.inner = loop(F(4), F(16), F(1));
-    p.buoyancy = loop(F(0.85), F(0.7), F(1));
-  }
-  p.u_b_max = F(0.025);
-  p.m_b_min = F(0);
-  p.m_b_max = F(2);
+  p.c1 = d.c1;
+  p.c_r = d.c_r;
+  p.filter_omega = d.filter.omega_f;
+  p.filter_zeta = d.filter.zeta;
+  p.r_p1_max = d.r_p1_max;
+  p.rate_max = d.filter.rate_max;
+  p.w1_max = d.w1_max;
+  p.outer = gains_of(d.outer);
+  p.inner = gains_of(d.inner);
+  p.buoyancy = gains_of(d.buoyancy.algorithm);
+  p.u_b_max = d.buoyancy.u_b_max;
+  p.m_b_min = d.buoyancy.m_b_min;
+  p.m_b_max = d.buoyancy.m_b_max;
   aug_graver_params(&p.nominal);
   *out = p;
 }

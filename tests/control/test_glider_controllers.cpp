@@ -47,33 +47,14 @@ GliderReference<S> reference_of(const Trim<S>& t) {
 /// The paper's single loop, Table 3 nominal gains (VGSTW) or the STW rule.
 template <class S>
 SingleLoopParams<S> paper_params(bool vgstw) {
-  const Table3Gains<S> g = table3<S>(PaperScenario::nominal);
-  SingleLoopParams<S> p;
-  p.pitch.c1 = g.c1;
-  p.pitch.algorithm =
-      vgstw ? vgstw_gains(g.gamma11, g.gamma12, g.gamma13) : stw_gains(g.gamma11, g.gamma12);
-  p.buoyancy.algorithm =
-      vgstw ? vgstw_gains(g.gamma21, g.gamma22, g.gamma23) : stw_gains(g.gamma21, g.gamma22);
-  return p;
+  return table3_single_loop<S>(PaperScenario::nominal,
+                               vgstw ? Algorithm::generalized : Algorithm::stw);
 }
 
 /// data/scenarios/nominal.toml [cascade.vgstw] with [actuators] (rail at 90 %).
 template <class S>
 CascadeParams<S> cascade_params() {
-  CascadeParams<S> p;
-  p.c1 = S(0.8);
-  p.c_r = S(10);
-  p.filter.omega_f = S(4);
-  p.filter.rate_max = S(0.05);
-  p.outer = vgstw_gains(S(1), S(0.1), S(1));
-  p.inner = vgstw_gains(S(4), S(16), S(1));
-  p.buoyancy.algorithm = vgstw_gains(S(0.85), S(0.7), S(1));
-  p.r_p1_max = S(0.09);
-  p.w1_max = S(4);
-  p.buoyancy.u_b_max = S(0.025);
-  p.buoyancy.m_b_min = S(0);
-  p.buoyancy.m_b_max = S(2);
-  return p;
+  return designed_cascade<S>(Algorithm::generalized);
 }
 
 /// The perturbed climb trim of the sign test: theta + 2 deg, m_b + 0.01 kg.

@@ -74,13 +74,8 @@ namespace {
 
 template <class S>
 SingleLoopParams<S> paper_params(bool vgstw) {
-  const Table3Gains<S> g = table3<S>(PaperScenario::nominal);
-  SingleLoopParams<S> p;
-  p.pitch.c1 = g.c1;
-  p.pitch.algorithm =
-      vgstw ? vgstw_gains(g.gamma11, g.gamma12, g.gamma13) : stw_gains(g.gamma11, g.gamma12);
-  p.buoyancy.algorithm =
-      vgstw ? vgstw_gains(g.gamma21, g.gamma22, g.gamma23) : stw_gains(g.gamma21, g.gamma22);
+  SingleLoopParams<S> p = table3_single_loop<S>(PaperScenario::nominal,
+                                                vgstw ? Algorithm::generalized : Algorithm::stw);
   p.pitch.w1_max = S(4);  // exercise the shifted limits too
   p.buoyancy.u_b_max = S(0.025);
   return p;
@@ -88,20 +83,7 @@ SingleLoopParams<S> paper_params(bool vgstw) {
 
 template <class S>
 CascadeParams<S> cascade_params() {
-  CascadeParams<S> p;
-  p.c1 = S(0.8);
-  p.c_r = S(10);
-  p.filter.omega_f = S(4);
-  p.filter.rate_max = S(0.05);
-  p.outer = vgstw_gains(S(1), S(0.1), S(1));
-  p.inner = vgstw_gains(S(4), S(16), S(1));
-  p.buoyancy.algorithm = vgstw_gains(S(0.85), S(0.7), S(1));
-  p.r_p1_max = S(0.09);
-  p.w1_max = S(4);
-  p.buoyancy.u_b_max = S(0.025);
-  p.buoyancy.m_b_min = S(0);
-  p.buoyancy.m_b_max = S(2);
-  return p;
+  return designed_cascade<S>(Algorithm::generalized);
 }
 
 /// Calls update() and continuous() n times on states along a small pitch oscillation about the

@@ -32,30 +32,12 @@ namespace {
 using S = float;
 
 SingleLoopParams<S> single_loop_params() {
-  const Table3Gains<S> g = table3<S>(PaperScenario::nominal);
-  SingleLoopParams<S> p;  // nominal GliderParameters<float> by default
-  p.pitch.c1 = g.c1;
-  p.pitch.algorithm = vgstw_gains(g.gamma11, g.gamma12, g.gamma13);
-  p.buoyancy.algorithm = vgstw_gains(g.gamma21, g.gamma22, g.gamma23);
-  return p;
+  return table3_single_loop<S>(PaperScenario::nominal, Algorithm::generalized);
 }
 
 // data/scenarios/nominal.toml [cascade.vgstw] with its [actuators] limits.
 CascadeParams<S> cascade_params() {
-  CascadeParams<S> p;  // nominal GliderParameters<float> by default
-  p.c1 = S(0.8);
-  p.c_r = S(10);
-  p.filter.omega_f = S(4);
-  p.filter.rate_max = S(0.05);
-  p.outer = vgstw_gains(S(1), S(0.1), S(1));
-  p.inner = vgstw_gains(S(4), S(16), S(1));
-  p.buoyancy.algorithm = vgstw_gains(S(0.85), S(0.7), S(1));
-  p.r_p1_max = S(0.09);
-  p.w1_max = S(4);
-  p.buoyancy.u_b_max = S(0.025);
-  p.buoyancy.m_b_min = S(0);
-  p.buoyancy.m_b_max = S(2);
-  return p;
+  return designed_cascade<S>(Algorithm::generalized);
 }
 
 // Static storage: constructed before main, never destroyed, no heap.
