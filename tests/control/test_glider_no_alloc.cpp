@@ -6,10 +6,12 @@
 
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include "../support/allocation_counter.hpp"
 
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/single_loop_controller.hpp"
@@ -17,55 +19,21 @@
 #include "aug/model/trim.hpp"
 
 namespace {
-bool g_armed = false;
-long g_allocations = 0;
-
-void* counted_alloc(std::size_t n) {
-  if (g_armed) ++g_allocations;
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-
+/// Counts operator new (tests/support/allocation_counter.cpp) while alive.
 struct Armed {
   Armed() {
-    g_allocations = 0;
-    g_armed = true;
+    aug::test::start_counting();
     Eigen::internal::set_is_malloc_allowed(false);
   }
   ~Armed() {
     Eigen::internal::set_is_malloc_allowed(true);
-    g_armed = false;
+    aug::test::stop_counting();
   }
 };
+long allocations() {
+  return aug::test::current_count().new_calls;
+}
 }  // namespace
-
-void* operator new(std::size_t n) {
-  return counted_alloc(n);
-}
-void* operator new[](std::size_t n) {
-  return counted_alloc(n);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  if (g_armed) ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  if (g_armed) ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 using namespace aug;
 using namespace aug::control;
@@ -117,7 +85,7 @@ TEST_CASE("The allocation counter and Eigen's guard work", "[control][alloc][gli
     CHECK_FALSE(Eigen::internal::is_malloc_allowed());
   }
   CHECK(sink == 1);
-  CHECK(g_allocations >= 1);
+  CHECK(allocations() >= 1);
   CHECK(Eigen::internal::is_malloc_allowed());
 }
 
@@ -145,7 +113,7 @@ TEMPLATE_TEST_CASE("Glider controllers: update() and continuous() do not allocat
         SingleLoopController<S> ctl = c.value();
         sum = exercise(ctl, x0, ref, n);
       }
-      count = g_allocations;
+      count = allocations();
     }
     INFO("single loop, vgstw " << vgstw);
     REQUIRE(created);
@@ -164,7 +132,7 @@ TEMPLATE_TEST_CASE("Glider controllers: update() and continuous() do not allocat
         CascadeController<S> ctl = c.value();
         sum = exercise(ctl, x0, ref, n);
       }
-      count = g_allocations;
+      count = allocations();
     }
     INFO("cascade");
     REQUIRE(created);

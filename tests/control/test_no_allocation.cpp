@@ -2,60 +2,26 @@
 // the calls under test. Own executable, so the replacement does not affect other tests.
 
 #include <catch2/catch.hpp>
+
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include "../support/allocation_counter.hpp"
 
 #include "aug/control/generalized_super_twisting.hpp"
 #include "aug/control/super_twisting.hpp"
 #include "aug/control/variable_gain_super_twisting.hpp"
 
 namespace {
-bool g_armed = false;
-long g_allocations = 0;
-
-void* counted_alloc(std::size_t n) {
-  if (g_armed) ++g_allocations;
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-
+/// Counts operator new (tests/support/allocation_counter.cpp) while alive.
 struct Armed {
-  Armed() {
-    g_allocations = 0;
-    g_armed = true;
-  }
-  ~Armed() { g_armed = false; }
+  Armed() { aug::test::start_counting(); }
+  ~Armed() { aug::test::stop_counting(); }
 };
+long allocations() {
+  return aug::test::current_count().new_calls;
+}
 }  // namespace
-
-void* operator new(std::size_t n) {
-  return counted_alloc(n);
-}
-void* operator new[](std::size_t n) {
-  return counted_alloc(n);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  if (g_armed) ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  if (g_armed) ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 using aug::control::Discretisation;
 
@@ -69,7 +35,7 @@ TEST_CASE("The allocation counter works", "[control][alloc]") {
     sink = p[0];
   }
   CHECK(sink == 1);
-  CHECK(g_allocations >= 1);
+  CHECK(allocations() >= 1);
 }
 
 TEMPLATE_TEST_CASE("update() and continuous() do not allocate", "[control][alloc]", float, double) {
@@ -113,7 +79,7 @@ TEMPLATE_TEST_CASE("update() and continuous() do not allocate", "[control][alloc
       s += S(1e-3) * (v / S(3) + S(0.2));
     }
     stw.update(std::numeric_limits<S>::quiet_NaN(), S(1e-3));  // fault path too
-    CHECK(g_allocations == 0);
+    CHECK(allocations() == 0);
     CHECK(std::isfinite(static_cast<double>(acc)));
     CHECK(stw.fault());
   }

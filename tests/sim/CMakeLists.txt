@@ -8,5 +8,6 @@ if(TARGET aug::cvode)
 endif()
 aug_add_catch_test(aug_tests_sim ${aug_sim_test_sources} LIBS ${aug_sim_test_libs})
 if(TARGET aug::cvode)
-  aug_add_catch_test(aug_tests_sim_no_alloc test_no_alloc_sim.cpp LIBS aug::cvode)
+  aug_add_catch_test(aug_tests_sim_no_alloc test_no_alloc_sim.cpp
+                     ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS aug::cvode)
 endif()

@@ -6,10 +6,7 @@
 // only the sim::simulate call is counted.
 #include <catch2/catch.hpp>
 
-#include <atomic>
 #include <cstddef>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "aug/control/cascade_controller.hpp"
@@ -19,112 +16,9 @@
 #include "aug/sim/cvode_plant_integrator.hpp"
 #include "aug/sim/scenario.hpp"
 
-// --- counting allocation functions
-// ----------------------------------------------------------------
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_new_calls{0};     // operator new / new[] (every form)
-std::atomic<long> g_malloc_calls{0};  // malloc / calloc / realloc (incl. those of operator new)
+#include "../support/allocation_counter.hpp"
 
-void count(std::atomic<long>& c) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) c.fetch_add(1, std::memory_order_relaxed);
-}
-void* counted_new(std::size_t n) noexcept {
-  count(g_new_calls);
-  return std::malloc(n ? n : 1);
-}
-void* counted_aligned_new(std::size_t n, std::align_val_t a) noexcept {
-  count(g_new_calls);
-  const std::size_t al = static_cast<std::size_t>(a);
-  return std::aligned_alloc(al, (n + al - 1) / al * al);
-}
-// not inlined into a delete-expression, where GCC would see free() on a new'ed pointer
-[[gnu::noinline]] void release(void* p) noexcept {
-  std::free(p);
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = counted_new(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = counted_new(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_new(n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_new(n);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (void* p = counted_aligned_new(n, a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  if (void* p = counted_aligned_new(n, a)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  release(p);
-}
-void operator delete[](void* p) noexcept {
-  release(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  release(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  release(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  release(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  release(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  release(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  release(p);
-}
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define AUG_TEST_ASAN 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define AUG_TEST_ASAN 1
-#endif
-
-#if defined(__GLIBC__) && !defined(AUG_TEST_ASAN)
-// glibc exports its allocator under these names too; an executable's malloc interposes the one
-// every shared library (SUNDIALS, libstdc++) calls.
-#define AUG_TEST_COUNTS_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t n) noexcept {
-  count(g_malloc_calls);
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t size) noexcept {
-  count(g_malloc_calls);
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t n) noexcept {
-  count(g_malloc_calls);
-  return __libc_realloc(p, n);
-}
-}
-constexpr bool kCountsMalloc = true;
-#else
-constexpr bool kCountsMalloc = false;  // under ASan its allocator must stay in charge
-#endif
+const bool kCountsMalloc = aug::test::counts_malloc();
 
 namespace {
 
@@ -136,21 +30,8 @@ using aug::sim::TraceRow;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-struct Allocations {
-  long new_calls = 0;
-  long malloc_calls = 0;
-};
-
-/// Counts the allocations made while f() runs.
-template <class F>
-Allocations counting(F&& f) {
-  g_new_calls = 0;
-  g_malloc_calls = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return {g_new_calls.load(), g_malloc_calls.load()};
-}
+using aug::test::Allocations;
+using aug::test::counting;
 
 /// The shipped scenarios in one (data/scenarios/*.toml built in code): nominal manoeuvre, the
 /// disturbance scenario's delta1/delta2 and actuators, the parameter-variation event, so every
