@@ -12,8 +12,9 @@
 
 namespace aug::control {
 
-template <class Scalar>
+template <class Scalar_>
 struct GeneralizedSuperTwistingParams {
+  using Scalar = Scalar_;
   Scalar k1{};  ///< gain on phi1 (gamma_i1)
   Scalar k2{};  ///< gain on phi2 (gamma_i2)
   Scalar k3{};  ///< linear term in phi1 (gamma_i3); 0 gives the classic STW with k2/2
@@ -28,6 +29,8 @@ struct GeneralizedSuperTwistingParams {
     return st;
   }
 
+  detail::GeneralizedGains<Scalar> gains() const noexcept { return {k1, k2, k3}; }
+
   /// The classic STW with the linear terms removed: k1, k2/2 (phi2 carries sign(s)/2).
   /// This is the fair STW baseline for a VGSTW gain set (sliding-mode-control.md).
   SuperTwistingParams<Scalar> classic_equivalent() const noexcept {
@@ -41,42 +44,7 @@ struct GeneralizedSuperTwistingParams {
 };
 
 template <class Scalar>
-class GeneralizedSuperTwisting : public detail::SuperTwistingState<Scalar> {
- public:
-  using Params = GeneralizedSuperTwistingParams<Scalar>;
-
-  /// Zero gains, output always zero; build a working controller with create().
-  GeneralizedSuperTwisting() = default;
-
-  /// Refuses invalid parameters with an Error naming the field ("k1", "k2", "k3", ...).
-  static Result<GeneralizedSuperTwisting> create(const Params& params) noexcept {
-    const Status st = params.validate();
-    if (!st) return st.error();
-    return GeneralizedSuperTwisting(params);
-  }
-
-  const Params& params() const noexcept { return params_; }
-
-  /// {v, dz/dt} at (s, z), for a simulator that integrates z with the plant.
-  Derivative<Scalar> continuous(Scalar s, Scalar z) const noexcept {
-    return this->evaluate_continuous(s, z, gains());
-  }
-
-  /// One sample of the sampled controller: returns v_k and advances the internal z by dt.
-  Scalar update(Scalar s, Scalar dt) noexcept { return this->step(s, dt, gains()); }
-
-  /// Sets z so that the next (explicit) output equals v: a bumpless start from another law.
-  Status set_z_bumpless(Scalar s, Scalar v) noexcept { return this->bumpless(s, v, gains()); }
-
- private:
-  explicit GeneralizedSuperTwisting(const Params& params) noexcept
-      : detail::SuperTwistingState<Scalar>(params.limits, params.discretisation), params_(params) {}
-
-  detail::GeneralizedGains<Scalar> gains() const noexcept {
-    return {params_.k1, params_.k2, params_.k3};
-  }
-
-  Params params_{};
-};
+using GeneralizedSuperTwisting =
+    detail::ConstantGainSuperTwisting<GeneralizedSuperTwistingParams<Scalar>>;
 
 }  // namespace aug::control

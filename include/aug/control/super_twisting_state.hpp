@@ -210,5 +210,45 @@ class SuperTwistingState {
   Discretisation discretisation_ = Discretisation::explicit_euler;
 };
 
+/// A super-twisting algorithm whose gains are fixed by its parameters (STW and the generalised
+/// form): `Params::gains()` maps them onto the generalised form the shared state evaluates.
+template <class P>
+class ConstantGainSuperTwisting : public SuperTwistingState<typename P::Scalar> {
+ public:
+  using Params = P;
+  using Scalar = typename P::Scalar;
+
+  /// Zero gains, output always zero; build a working controller with create().
+  ConstantGainSuperTwisting() = default;
+
+  /// Refuses invalid parameters with an Error naming the field ("k1", "k2", "v_max", ...).
+  static Result<ConstantGainSuperTwisting> create(const Params& params) noexcept {
+    const Status st = params.validate();
+    if (!st) return st.error();
+    return ConstantGainSuperTwisting(params);
+  }
+
+  const Params& params() const noexcept { return params_; }
+
+  /// {v, dz/dt} at (s, z), for a simulator that integrates z with the plant.
+  Derivative<Scalar> continuous(Scalar s, Scalar z) const noexcept {
+    return this->evaluate_continuous(s, z, params_.gains());
+  }
+
+  /// One sample of the sampled controller: returns v_k and advances the internal z by dt.
+  Scalar update(Scalar s, Scalar dt) noexcept { return this->step(s, dt, params_.gains()); }
+
+  /// Sets z so that the next (explicit) output equals v: a bumpless start from another law.
+  Status set_z_bumpless(Scalar s, Scalar v) noexcept {
+    return this->bumpless(s, v, params_.gains());
+  }
+
+ private:
+  explicit ConstantGainSuperTwisting(const Params& params) noexcept
+      : SuperTwistingState<Scalar>(params.limits, params.discretisation), params_(params) {}
+
+  Params params_{};
+};
+
 }  // namespace detail
 }  // namespace aug::control
