@@ -197,7 +197,8 @@ int main(int argc, char** argv) {
   int thin = 1;
   bool list = false, continue_past = false;
   app.add_option("--scenario", scenarios,
-                 "scenario NAME (looked up in data/scenarios) or PATH to a .toml file; repeat "
+                 "scenario NAME (looked up in $AUG_SCENARIO_PATH, then the source tree's and the "
+                 "installed data/scenarios) or PATH to a .toml file; repeat "
                  "for several, or 'all' for every shipped scenario");
   app.add_option("--controller", controller,
                  "controller of the scenario file to run: stw, vgstw (or another name the file "
