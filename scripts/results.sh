@@ -12,6 +12,8 @@ for s in cascade paper; do
     "$sim" --scenario all --structure "$s" --integrator "$i" --out "$tmp/$s-$i" >/dev/null || true
   done
 done
+"$sim" --scenario all --structure paper --continue-past-envelope --out "$tmp/paper-continued" \
+  >/dev/null || true
 table() {  # metrics.csv -> markdown, angles in degrees
   /usr/bin/python3 - "$1" <<'PY'
 import csv, math, sys
@@ -45,8 +47,20 @@ PY
     done
   done
   echo
+  echo "## The paper's law continued past the envelope (\`--continue-past-envelope\`)"
+  echo
+  echo "The first exit stays the status; the run goes on until the state is no longer finite"
+  echo "(t_end), so the pitch transient the paper reports can be seen next to the internal states."
+  echo
+  table "$tmp/paper-continued/metrics.csv"
+  echo
   echo "## Figures"
   echo
+  for sc in nominal disturbance parameter_variation; do
+    for fig in pitch_buoyancy internal; do
+      echo "![paper-continued $sc $fig](figures/paper-continued/${sc}_${fig}.png)"
+    done
+  done
   for s in cascade paper; do
     for sc in nominal disturbance parameter_variation; do
       for fig in pitch_buoyancy sliding internal; do
@@ -56,9 +70,11 @@ PY
   done
 } > docs/results.md
 mkdir -p docs/figures
-for s in cascade paper; do
+for s in cascade paper paper-continued; do
   rm -rf "docs/figures/$s"
-  /usr/bin/python3 tools/plot_traces.py "$tmp/$s-rk4" --out "docs/figures/$s" >/dev/null
+  src="$tmp/$s-rk4"
+  [ "$s" = paper-continued ] && src="$tmp/paper-continued"
+  /usr/bin/python3 tools/plot_traces.py "$src" --out "docs/figures/$s" >/dev/null
   # keep the three figures the results page shows
   find "docs/figures/$s" -name '*.png' ! -name '*_pitch_buoyancy.png' ! -name '*_sliding.png' \
     ! -name '*_internal.png' -delete

@@ -298,6 +298,7 @@ def tight_ylim(ax, arrays, pad=0.1):
     if span <= 0:
         span = abs(hi) if hi != 0 else 1e-12
     ax.set_ylim(lo - pad * span, hi + pad * span)
+    robust_ylim(ax, arrays)
 
 
 def mark_exits(ax, runs, annotate=False):
@@ -334,6 +335,25 @@ def collect_legend(axes):
                 h2.append(h)
                 l2.append(lab)
     return h2, l2
+
+
+def robust_ylim(ax, arrays, ratio=50.0):
+    """A run that diverged (values growing by orders of magnitude in its last samples, e.g. the
+    paper's law continued past the envelope) would flatten everything else: clip the axis to the
+    0.5-99.5 % range of the values and say so."""
+    import numpy as np
+    vals = [a[np.isfinite(a)] for a in arrays]
+    vals = np.concatenate([v for v in vals if v.size]) if any(v.size for v in vals) else None
+    if vals is None or vals.size < 20:
+        return
+    lo, hi = np.percentile(vals, [0.5, 99.5])
+    typical = max(abs(lo), abs(hi))
+    if typical <= 0 or np.max(np.abs(vals)) <= ratio * typical:
+        return
+    span = (hi - lo) or typical
+    ax.set_ylim(lo - 0.15 * span, hi + 0.15 * span)
+    ax.text(0.99, 0.02, "diverging values beyond the axis", transform=ax.transAxes, ha="right",
+            va="bottom", fontsize=7, color="dimgray")
 
 
 def window(run, t0, t1):
@@ -380,6 +400,7 @@ def plot_series(ax, runs, col, scale=1.0, ref=None, ref_label=None, mask_fn=None
                     linewidth=1.0, label=lab)
             drawn.append((t, r))
             plotted.append(r)
+    robust_ylim(ax, plotted)
     return plotted
 
 

@@ -191,6 +191,30 @@ class PlotTracesTest(unittest.TestCase):
         r2 = mod.Run("x/nominal_single_loop_vgstw.csv", "nominal_single_loop", "vgstw")
         self.assertEqual(mod.infer_structure(r2), "single-loop")
 
+    def test_diverging_run_does_not_flatten_the_axis(self):
+        mod = load_tool_module()
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy as np
+        y = np.sin(np.linspace(0, 20, 500)) * 20.0  # a +-20 deg transient ...
+        y[-3:] = [1e10, 1e60, 1e132]                # ... that blows up in its last samples
+        fig, ax = plt.subplots()
+        ax.plot(np.arange(y.size), y)
+        mod.robust_ylim(ax, [y])
+        lo, hi = ax.get_ylim()
+        self.assertLess(hi, 100.0)
+        self.assertGreater(hi, 15.0)
+        self.assertLess(lo, -15.0)
+        # a well-behaved series keeps matplotlib's own limits
+        fig2, ax2 = plt.subplots()
+        ax2.plot(y[:-3])
+        before = ax2.get_ylim()
+        mod.robust_ylim(ax2, [y[:-3]])
+        self.assertEqual(ax2.get_ylim(), before)
+        plt.close(fig)
+        plt.close(fig2)
+
     def test_help(self):
         rc, out, err = run_tool("--help")
         self.assertEqual(rc, 0, err)
