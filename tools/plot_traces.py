@@ -340,13 +340,13 @@ def collect_legend(axes):
 def robust_ylim(ax, arrays, ratio=50.0):
     """A run that diverged (values growing by orders of magnitude in its last samples, e.g. the
     paper's law continued past the envelope) would flatten everything else: clip the axis to the
-    0.5-99.5 % range of the values and say so."""
+    1-99 % range of the values and say so."""
     import numpy as np
     vals = [a[np.isfinite(a)] for a in arrays]
     vals = np.concatenate([v for v in vals if v.size]) if any(v.size for v in vals) else None
     if vals is None or vals.size < 20:
         return
-    lo, hi = np.percentile(vals, [0.5, 99.5])
+    lo, hi = np.percentile(vals, [1.0, 99.0])
     typical = max(abs(lo), abs(hi))
     if typical <= 0 or np.max(np.abs(vals)) <= ratio * typical:
         return
