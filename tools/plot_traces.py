@@ -337,7 +337,7 @@ def collect_legend(axes):
     return h2, l2
 
 
-def robust_ylim(ax, arrays, ratio=50.0):
+def robust_ylim(ax, arrays, ratio=1e3):
     """A run that diverged (values growing by orders of magnitude in its last samples, e.g. the
     paper's law continued past the envelope) would flatten everything else: clip the axis to the
     1-99 % range of the values and say so."""
