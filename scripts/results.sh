@@ -79,4 +79,30 @@ for s in cascade paper paper-continued; do
   find "docs/figures/$s" -name '*.png' ! -name '*_pitch_buoyancy.png' ! -name '*_sliding.png' \
     ! -name '*_internal.png' -delete
 done
-echo "wrote docs/results.md and docs/figures/"
+# The README's summary: both structures, RK4, between its results markers.
+summary=$(/usr/bin/python3 - "$tmp/cascade-rk4/metrics.csv" "$tmp/paper-rk4/metrics.csv" <<'PY'
+import csv, math, sys
+deg = 180 / math.pi
+def f(v, scale=1.0, fmt="{:.3g}"):
+    x = float(v)
+    return "-" if math.isnan(x) else fmt.format(x * scale)
+print("| scenario | structure | ctrl | status | theta settle [s] | theta sse [deg] | m_em settle [s] | s1 band [rad/s] |")
+print("|---|---|---|---|---|---|---|---|")
+for path in sys.argv[1:]:
+    for r in csv.DictReader(open(path)):
+        status = r["status"].replace("|", "\\|")
+        print(f"| {r['scenario']} | {r['structure']} | {r['controller']} | {status} | "
+              f"{f(r['theta_settling_time'], fmt='{:.2f}')} | {f(r['theta_sse'], deg)} | "
+              f"{f(r['m_em_settling_time'], fmt='{:.2f}')} | {f(r['s1_band'])} |")
+PY
+)
+/usr/bin/python3 - "$summary" <<'PY'
+import re, sys
+p = "README.md"
+s = open(p).read()
+begin = "<!-- results:begin (written by scripts/results.sh) -->"
+end = "<!-- results:end -->"
+a, b = s.index(begin) + len(begin), s.index(end)
+open(p, "w").write(s[:a] + "\n" + sys.argv[1] + "\n" + s[b:])
+PY
+echo "wrote docs/results.md, docs/figures/ and the README summary"
