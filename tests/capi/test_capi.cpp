@@ -260,6 +260,34 @@ TEST_CASE("C API: a synthetic sequence with faults and a reset, bit-identical", 
   const Synthetic seq;
   const int n = 3000, reset_at = 2000;
 
+  // One C++ controller and its C twin through the same sequence; update/reset/diagnostics/fault
+  // are the C functions of that structure.
+  auto run = [&](auto& cpp, auto& c, auto update, auto reset, auto diagnostics, auto fault) {
+    Compare cmp;
+    for (int k = 0; k < n; ++k) {
+      if (k == reset_at) {
+        cpp.reset();
+        reset(&c);
+      }
+      float x[AUG_STATE_SIZE], u[2];
+      aug_reference ref;
+      float dt;
+      seq.at(k, x, ref, dt);
+      const ControlSample<F> s = cpp.update(to_state(x), cpp_ref(ref), dt);
+      const int st = update(&c, x, &ref, dt, u);
+      aug_diagnostics d;
+      REQUIRE(diagnostics(&c, &d) == AUG_OK);
+      // Diagnostics describe the last accepted sample: compare them on accepted samples only.
+      cmp.add(s, st, u, d, st != AUG_HELD);
+      if (k == seq.nan_at || k == seq.bad_dt_at) CHECK(st == AUG_HELD);
+    }
+    CHECK(cmp.mismatches == 0);
+    CHECK(cmp.held == 2);
+    CHECK(cmp.faulted == reset_at - seq.nan_at - 1 - 1);  // between the NaN and the reset
+    CHECK(cmp.ok == n - (reset_at - seq.nan_at));
+    CHECK(fault(&c) == 0);
+  };
+
   SECTION("single loop (Table 3, nominal)") {
     auto made = SingleLoopController<F>::create(
         cpp_single_loop(aug::control::PaperScenario::nominal, kind));
@@ -269,29 +297,8 @@ TEST_CASE("C API: a synthetic sequence with faults and a reset, bit-identical", 
     aug_table3_single_loop(AUG_SCENARIO_NOMINAL, c_kind(kind), &p);
     aug_single_loop c;
     REQUIRE(aug_single_loop_init(&c, &p, nullptr) == AUG_OK);
-    Compare cmp;
-    for (int k = 0; k < n; ++k) {
-      if (k == reset_at) {
-        cpp.reset();
-        aug_single_loop_reset(&c);
-      }
-      float x[AUG_STATE_SIZE], u[2];
-      aug_reference ref;
-      float dt;
-      seq.at(k, x, ref, dt);
-      const ControlSample<F> s = cpp.update(to_state(x), cpp_ref(ref), dt);
-      const int st = aug_single_loop_update(&c, x, &ref, dt, u);
-      aug_diagnostics d;
-      REQUIRE(aug_single_loop_diagnostics(&c, &d) == AUG_OK);
-      // Diagnostics describe the last accepted sample: compare them on accepted samples only.
-      cmp.add(s, st, u, d, st != AUG_HELD);
-      if (k == seq.nan_at || k == seq.bad_dt_at) CHECK(st == AUG_HELD);
-    }
-    CHECK(cmp.mismatches == 0);
-    CHECK(cmp.held == 2);
-    CHECK(cmp.faulted == reset_at - seq.nan_at - 1 - 1);  // between the NaN and the reset
-    CHECK(cmp.ok == n - (reset_at - seq.nan_at));
-    CHECK(aug_single_loop_fault(&c) == 0);
+    run(cpp, c, aug_single_loop_update, aug_single_loop_reset, aug_single_loop_diagnostics,
+        aug_single_loop_fault);
   }
   SECTION("cascade (nominal.toml)") {
     auto made = CascadeController<F>::create(cpp_cascade(kind));
@@ -301,28 +308,7 @@ TEST_CASE("C API: a synthetic sequence with faults and a reset, bit-identical", 
     aug_cascade_defaults(c_kind(kind), &q);
     aug_cascade c;
     REQUIRE(aug_cascade_init(&c, &q, nullptr) == AUG_OK);
-    Compare cmp;
-    for (int k = 0; k < n; ++k) {
-      if (k == reset_at) {
-        cpp.reset();
-        aug_cascade_reset(&c);
-      }
-      float x[AUG_STATE_SIZE], u[2];
-      aug_reference ref;
-      float dt;
-      seq.at(k, x, ref, dt);
-      const ControlSample<F> s = cpp.update(to_state(x), cpp_ref(ref), dt);
-      const int st = aug_cascade_update(&c, x, &ref, dt, u);
-      aug_diagnostics d;
-      REQUIRE(aug_cascade_diagnostics(&c, &d) == AUG_OK);
-      cmp.add(s, st, u, d, st != AUG_HELD);
-      if (k == seq.nan_at || k == seq.bad_dt_at) CHECK(st == AUG_HELD);
-    }
-    CHECK(cmp.mismatches == 0);
-    CHECK(cmp.held == 2);
-    CHECK(cmp.faulted == reset_at - seq.nan_at - 1 - 1);
-    CHECK(cmp.ok == n - (reset_at - seq.nan_at));
-    CHECK(aug_cascade_fault(&c) == 0);
+    run(cpp, c, aug_cascade_update, aug_cascade_reset, aug_cascade_diagnostics, aug_cascade_fault);
   }
 }
 
