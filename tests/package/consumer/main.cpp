@@ -13,6 +13,10 @@ int main() {
   const auto dx = model.derivative(0.0, trim.value().state(), aug::GliderInput<double>::Zero());
   const double residual = dx.head<aug::state::dynamic_size>().cwiseAbs().maxCoeff();
   std::printf("aug %s: trim residual %g\n", AUG_VERSION_STRING, residual);
+  // The controllers come with the package too.
+  auto controller = aug::control::CascadeController<double>::create(
+      aug::control::designed_cascade<double>(aug::control::Algorithm::generalized));
+  if (!controller.ok()) return 1;
 #ifdef AUG_CONSUMER_WITH_C_API
   float x[AUG_STATE_SIZE];
   aug_error err;
