@@ -41,8 +41,6 @@ class Section {
     throw ScenarioError(where + ": " + problem);
   }
 
-  bool has(const char* key) const { return table_.contains(key); }
-
   double number(const char* key, double fallback, bool required = false) {
     const toml::node* n = use(key);
     if (!n) {
@@ -115,9 +113,6 @@ class Section {
       if (!used_.count(key)) fail(key, "unknown key");
     }
   }
-
-  const std::string& path() const { return path_; }
-  const std::string& file() const { return file_; }
 
  private:
   const toml::node* use(const char* key) {
