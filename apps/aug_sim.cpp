@@ -1,5 +1,5 @@
 // aug_sim: closed-loop simulation of the glider scenarios, writing one CSV trace per
-// (scenario, controller) and a metrics table. See README "aug_sim".
+// (scenario, controller) and a metrics table. See docs/aug_sim.md.
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,9 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/closed_loop.hpp"
-#include "aug/sim/cvode_plant_integrator.hpp"
-#include "aug/sim/metrics.hpp"
+#include "aug/sim/names.hpp"
+#include "aug/sim/run.hpp"
 #include "aug/version.hpp"
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
@@ -83,6 +82,15 @@ struct RunRecord {
   sim::Metrics metrics;
 };
 
+/// CLI11 validator accepting exactly the names of E (aug/sim/names.hpp).
+template <class E>
+CLI::IsMember names_of() {
+  std::vector<std::string> names;
+  for (const auto& entry : sim::EnumNames<E>::list)
+    names.emplace_back(entry.second);
+  return CLI::IsMember(names);
+}
+
 std::string status_text(const sim::RunResult& r) {
   return r.status == sim::RunStatus::ok ? "ok" : r.reason;
 }
@@ -131,55 +139,24 @@ void print_table(const std::vector<RunRecord>& runs) {
   }
 }
 
-/// One closed-loop run of `loop` in scenario `sc`; the trace goes to `rows`.
-template <class Loop>
-RunRecord run_one(const sim::Scenario& sc, Loop& loop, std::vector<sim::TraceRow>& rows) {
-  RunRecord rec;
-  rec.scenario = sc.name;
-  rec.structure = sc.structure == sim::Structure::paper ? "paper" : "cascade";
-  rec.integrator = sc.integrator == sim::Integrator::cvode ? "cvode" : "rk4";
-  rec.mode = sc.loop.mode == sim::Mode::continuous ? "continuous" : "sampled";
-
-  const auto x0 = compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed).value();
-  const auto xr = compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed).value();
-  control::GliderReference<double> ref;
-  ref.pitch.theta_d = xr.theta;
-  ref.buoyancy.m_b_d = xr.m_b;
-
-  rows.clear();
-  rows.reserve(std::size_t(sc.loop.duration / sc.loop.sample_time) + 2);
-  auto record = [&](const sim::TraceRow& r) { rows.push_back(r); };
-  if (sc.integrator == sim::Integrator::cvode) {
-    sim::CvodePlantIntegrator cvode(sc.cvode);
-    throw_if_error(cvode.status());
-    rec.result = sim::simulate(sc.plant, loop, x0.state(), ref, sc.loop, cvode, record);
-  } else {
-    rec.result = sim::simulate(sc.plant, loop, x0.state(), ref, sc.loop,
-                               sim::Rk4PlantIntegrator{sc.loop.rk4_substeps}, record);
-  }
-  rec.metrics = sim::compute_metrics(rows);
-  return rec;
-}
-
-/// Every selected controller of the scenario's structure, each trace written when complete.
+/// Every selected controller of the scenario's structure, each trace streamed to its file.
 void run_scenario(const sim::Scenario& sc, const fs::path& out_dir, int thin,
-                  std::vector<RunRecord>& runs, std::vector<sim::TraceRow>& rows) {
-  auto finish = [&](const std::string& name, RunRecord rec) {
+                  std::vector<RunRecord>& runs) {
+  for (const std::string& name : sc.controller_names()) {
+    apps::AtomicFile file(out_dir / (sc.name + "_" + name + ".csv"));
+    apps::CsvTraceWriter<sim::TraceRow> trace(file.stream(), thin);
+    RunRecord rec;
+    rec.scenario = sc.name;
+    rec.structure = sim::name_of(sc.structure);
     rec.controller = name;
+    rec.integrator = sim::name_of(sc.integrator);
+    rec.mode = sim::name_of(sc.loop.mode);
+    const sim::RunOutcome out = sim::run(sc, name, [&](const sim::TraceRow& r) { trace.add(r); });
+    rec.result = out.result;
+    rec.metrics = out.metrics;
+    trace.finish();
+    file.commit();
     runs.push_back(std::move(rec));
-    apps::write_file_atomically(out_dir / (sc.name + "_" + name + ".csv"),
-                                [&](std::ofstream& f) { apps::write_trace_csv(f, rows, thin); });
-  };
-  if (sc.structure == sim::Structure::paper) {
-    for (const auto& spec : sc.controllers) {
-      auto loop = value_or_throw(control::SingleLoopController<double>::create(spec.params));
-      finish(spec.name, run_one(sc, loop, rows));
-    }
-  } else {
-    for (const auto& spec : sc.cascades) {
-      auto loop = value_or_throw(control::CascadeController<double>::create(spec.params));
-      finish(spec.name, run_one(sc, loop, rows));
-    }
   }
 }
 
@@ -209,11 +186,12 @@ int main(int argc, char** argv) {
          "cascade (pitch loop commands the mass position; [cascade.*] gains) or paper "
          "(the paper's single-loop law, sign corrected; [controllers.*] gains); default: the "
          "file's 'structure', cascade when absent")
-      ->check(CLI::IsMember({"cascade", "paper"}));
-  app.add_option("--mode", mode, "sampled (ZOH, default of the shipped files) or continuous")
-      ->check(CLI::IsMember({"sampled", "continuous"}));
+      ->check(names_of<sim::Structure>());
+  app.add_option("--mode", mode,
+                 "sampled (zero-order hold, default of the shipped files) or continuous")
+      ->check(names_of<sim::Mode>());
   app.add_option("--integrator", integrator, "plant integrator: rk4 or cvode (default: the file's)")
-      ->check(CLI::IsMember({"rk4", "cvode"}));
+      ->check(names_of<sim::Integrator>());
   app.add_option("--sample-time", sample_time, "control sample time Ts [s] (default: the file's)");
   app.add_option("--duration", duration, "simulated time [s] (default: the file's)");
   app.add_option("--out", out_dir, "output folder DIR")->capture_default_str();
@@ -224,9 +202,18 @@ int main(int argc, char** argv) {
                "keep integrating after the first envelope exit until the state is no longer "
                "finite (the first exit is still reported)");
   app.add_flag("--list", list, "list the scenarios found and exit");
+  bool list_columns = false;
+  app.add_flag("--list-columns", list_columns,
+               "print the trace columns (name, unit, meaning) as a Markdown table and exit");
   app.set_version_flag("--version", AUG_VERSION_STRING);
   if (const auto rc = apps::parse_command_line(app, argc, argv)) return *rc;
 
+  if (list_columns) {
+    std::printf("| column | unit | meaning |\n|---|---|---|\n");
+    for (const auto& c : sim::Columns<sim::TraceRow>::list)
+      std::printf("| %s | %s | %s |\n", c.name, c.unit, c.meaning);
+    return 0;
+  }
   const auto dirs = scenario_dirs(argv[0]);
   if (list) {
     for (const auto& [name, path] : list_scenarios(dirs)) {
@@ -264,10 +251,8 @@ int main(int argc, char** argv) {
         return apps::kExitUsage;
       }
       sim::Scenario sc = apps::read_scenario_file(*path);
-      if (!mode.empty())
-        sc.loop.mode = mode == "continuous" ? sim::Mode::continuous : sim::Mode::sampled;
-      if (!integrator.empty())
-        sc.integrator = integrator == "cvode" ? sim::Integrator::cvode : sim::Integrator::rk4;
+      if (!mode.empty()) sc.loop.mode = *sim::parse_name<sim::Mode>(mode);
+      if (!integrator.empty()) sc.integrator = *sim::parse_name<sim::Integrator>(integrator);
       if (sample_time) sc.loop.sample_time = *sample_time;
       if (duration) sc.loop.duration = *duration;
       sc.loop.continue_past_envelope = continue_past;
@@ -277,15 +262,16 @@ int main(int argc, char** argv) {
         throw std::invalid_argument(
             "continuous mode needs --integrator rk4: CVODE must not integrate sign() (use "
             "sampled mode with cvode)");
-      if (!structure.empty())
-        sc.structure = structure == "paper" ? sim::Structure::paper : sim::Structure::cascade;
-      const std::string structure_name =
-          sc.structure == sim::Structure::paper ? "paper" : "cascade";
+      if (!structure.empty()) sc.structure = *sim::parse_name<sim::Structure>(structure);
+      const std::string structure_name(sim::name_of(sc.structure));
       if (sc.structure == sim::Structure::cascade && sc.cascades.empty())
         throw std::invalid_argument("scenario '" + sc.name + "' has no [cascade.*] controllers");
+      if (sc.structure == sim::Structure::paper && sc.single_loops.empty())
+        throw std::invalid_argument("scenario '" + sc.name +
+                                    "' has no [controllers.*] controllers (structure paper)");
       if (controller != "all") {
         const auto other = [&](const auto& c) { return c.name != controller; };
-        auto& cs = sc.controllers;
+        auto& cs = sc.single_loops;
         auto& cc = sc.cascades;
         cs.erase(std::remove_if(cs.begin(), cs.end(), other), cs.end());
         cc.erase(std::remove_if(cc.begin(), cc.end(), other), cc.end());
@@ -302,10 +288,9 @@ int main(int argc, char** argv) {
   }
 
   std::vector<RunRecord> runs;
-  std::vector<sim::TraceRow> rows;
   try {
     for (const auto& sc : loaded)
-      run_scenario(sc, out_dir, thin, runs, rows);
+      run_scenario(sc, out_dir, thin, runs);
     apps::write_text_atomically(fs::path(out_dir) / "metrics.csv", metrics_csv(runs));
   } catch (const std::exception& e) {
     std::cerr << "aug_sim: " << e.what() << "\n";

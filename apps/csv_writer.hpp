@@ -1,7 +1,7 @@
 #pragma once
 // Writing traces and metrics: numbers in the shortest form that reads back to the same double,
 // files written under a temporary name and renamed when complete (a failure never leaves a
-// truncated file that looks finished).
+// truncated file that looks finished). Traces are streamed row by row: never held in memory.
 
 #include <charconv>
 #include <filesystem>
@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
-#include <vector>
 
 #include "aug/sim/trace.hpp"
 
@@ -21,27 +20,55 @@ inline void append_number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-/// Writes a file atomically: `write(std::ofstream&)` fills a temporary file in the same folder,
-/// which is renamed to `path` only when complete and flushed without error.
-template <class Write>
-void write_file_atomically(const std::filesystem::path& path, Write&& write) {
-  const std::filesystem::path tmp = path.string() + ".partial";
-  std::error_code ec;
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-    write(f);
-    f.close();
-    if (!f) {
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("failed writing " + tmp.string());
+/// A file written under `path.partial` and renamed to `path` by commit(); destroyed without
+/// commit() (an error, an exception) it removes the temporary and leaves `path` untouched.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path path)
+      : path_(std::move(path)), tmp_(path_.string() + ".partial") {
+    out_.open(tmp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
+  }
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile() {
+    if (committed_) return;
+    out_.close();
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+
+  std::ofstream& stream() noexcept { return out_; }
+
+  void commit() {
+    out_.close();
+    std::error_code ec;
+    if (!out_) {
+      std::filesystem::remove(tmp_, ec);
+      committed_ = true;
+      throw std::runtime_error("failed writing " + tmp_.string());
+    }
+    std::filesystem::rename(tmp_, path_, ec);
+    committed_ = true;
+    if (ec) {
+      const std::string why = ec.message();
+      std::filesystem::remove(tmp_, ec);
+      throw std::runtime_error("cannot rename to " + path_.string() + ": " + why);
     }
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot rename to " + path.string() + ": " + ec.message());
-  }
+
+ private:
+  std::filesystem::path path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+/// Writes a file atomically: `write(std::ofstream&)` fills the temporary, renamed when complete.
+template <class Write>
+void write_file_atomically(const std::filesystem::path& path, Write&& write) {
+  AtomicFile f(path);
+  write(f.stream());
+  f.commit();
 }
 
 inline void write_text_atomically(const std::filesystem::path& path, const std::string& content) {
@@ -50,38 +77,69 @@ inline void write_text_atomically(const std::filesystem::path& path, const std::
   });
 }
 
-constexpr const char* kTraceHeader =
-    "t,theta,omega2,v1,v3,r_p1,r_p1_dot,m_b,x,z,m_em,alpha,xi,V,theta_ref,m_em_ref,w1,u_b,delta1,"
-    "delta2,s1,s2,z1,z2";
+/// The CSV header of a row type: its column names from sim::Columns<Row>.
+template <class Row>
+std::string csv_header() {
+  std::string h;
+  for (const auto& c : sim::Columns<Row>::list) {
+    if (!h.empty()) h += ',';
+    h += c.name;
+  }
+  return h;
+}
 
-/// Streams the trace as CSV into `out` through a reused buffer of about 1 MB (a long trace is
-/// never held as one string); every `thin`-th row, the last row always kept.
-inline void write_trace_csv(std::ostream& out, const std::vector<sim::TraceRow>& rows,
-                            int thin = 1) {
-  std::string buf;
-  buf.reserve(std::size_t(1) << 20);
-  buf += kTraceHeader;
-  buf += '\n';
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (k % std::size_t(thin) != 0 && k + 1 != rows.size()) continue;
-    const sim::TraceRow& r = rows[k];
-    const double values[] = {r.t,      r.x[0],   r.x[1],      r.x[2],     r.x[3], r.x[4],
-                             r.x[5],   r.x[6],   r.x[7],      r.x[8],     r.m_em, r.alpha,
-                             r.xi,     r.V,      r.theta_ref, r.m_em_ref, r.w1,   r.u_b,
-                             r.delta1, r.delta2, r.s1,        r.s2,       r.z1,   r.z2};
-    bool first = true;
-    for (double v : values) {
-      if (!first) buf += ',';
-      first = false;
-      append_number(buf, v);
-    }
-    buf += '\n';
-    if (buf.size() > (std::size_t(1) << 20) - 1024) {
-      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-      buf.clear();
+/// Streams rows as CSV into `out` through a reused buffer of about 1 MB: every `thin`-th row
+/// (counting from the first), and the last row always (finish() writes it if it was skipped).
+template <class Row>
+class CsvTraceWriter {
+ public:
+  CsvTraceWriter(std::ostream& out, int thin) : out_(out), thin_(thin < 1 ? 1 : thin) {
+    buf_.reserve(kBuffer);
+    buf_ += csv_header<Row>();
+    buf_ += '\n';
+  }
+
+  void add(const Row& r) {
+    if (count_++ % thin_ == 0) {
+      append(r);
+      pending_ = false;
+    } else {
+      last_ = r;
+      pending_ = true;
     }
   }
-  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-}
+
+  /// Writes the last row if thinning skipped it, and everything buffered.
+  void finish() {
+    if (pending_) append(last_);
+    pending_ = false;
+    flush();
+  }
+
+ private:
+  static constexpr std::size_t kBuffer = std::size_t(1) << 20;
+
+  void append(const Row& r) {
+    bool first = true;
+    for (const auto& c : sim::Columns<Row>::list) {
+      if (!first) buf_ += ',';
+      first = false;
+      append_number(buf_, c.get(r));
+    }
+    buf_ += '\n';
+    if (buf_.size() > kBuffer - 1024) flush();
+  }
+  void flush() {
+    out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    buf_.clear();
+  }
+
+  std::ostream& out_;
+  long thin_;
+  long count_ = 0;
+  Row last_{};
+  bool pending_ = false;
+  std::string buf_;
+};
 
 }  // namespace aug::apps

@@ -1,17 +1,17 @@
 #pragma once
-// Reading a scenario from a TOML file (format: README "Scenario files"). Every key is checked:
+// Reading a scenario from a TOML file (format: docs/scenarios.md). Every key is checked:
 // a malformed file, an unknown key, or a value of the wrong type or range throws ScenarioError
 // with the file, the key (and its line) and the problem.
 
 #include <toml++/toml.h>
 #include <filesystem>
-#include <initializer_list>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "aug/core/error_message.hpp"
+#include "aug/sim/names.hpp"
 #include "aug/sim/scenario.hpp"
 
 namespace aug::apps {
@@ -73,16 +73,20 @@ class Section {
     return n->value<std::string>().value();
   }
 
-  std::string choice(const char* key, const std::string& fallback,
-                     std::initializer_list<const char*> allowed) {
-    const std::string v = text(key, fallback);
-    std::string list;
-    for (const char* a : allowed) {
-      if (v == a) return v;
-      list += (list.empty() ? "" : ", ") + std::string(a);
+  /// One of the names of enumeration E (aug/sim/names.hpp); absent: `fallback`.
+  template <class E>
+  E choice(const char* key, E fallback) {
+    const toml::node* n = table_.get(key);
+    if (!n) {
+      use(key);
+      return fallback;
     }
-    fail(key, "'" + v + "' is not one of: " + list);
+    const std::string v = text(key, "");
+    if (const auto e = sim::parse_name<E>(v)) return *e;
+    fail(key, "'" + v + "' is not one of: " + sim::name_list<E>());
   }
+
+  bool has(const char* key) const { return table_.get(key) != nullptr; }
 
   /// A sub-table, or nullptr when absent.
   const toml::table* table(const char* key) {
@@ -143,10 +147,20 @@ class Section {
   std::set<std::string> used_;
 };
 
-inline control::Discretisation read_discretisation(Section& s) {
-  return s.choice("discretisation", "explicit", {"explicit", "implicit"}) == "implicit"
-             ? control::Discretisation::implicit
-             : control::Discretisation::explicit_euler;
+/// Names of the controller's own model parameters (GliderParameters fields): an error on one of
+/// them is reported under [plant], where the user wrote it.
+inline bool is_model_parameter(const std::string& field) {
+  static const std::set<std::string> names{"m_h",  "m_p", "m_df", "m_f1", "m_f3", "J2",
+                                           "r_p3", "g",   "K_L0", "K_L",  "K_D0", "K_D",
+                                           "K_M0", "K_M", "K_q1", "K_q2"};
+  return names.count(field) > 0;
+}
+
+/// Fails on the controller's validation error, under the key the user wrote.
+[[noreturn]] inline void fail_params(const Section& controller, const Section& plant,
+                                     const Error& e) {
+  if (is_model_parameter(e.field)) plant.fail(e.field, to_message(e));
+  controller.fail(e.field, to_message(e));
 }
 
 /// One channel's algorithm: [controllers.<name>.pitch] or [controllers.<name>.buoyancy].
@@ -187,17 +201,11 @@ inline control::AlgorithmParams<double> read_algorithm(Section s, control::Algor
   return a;
 }
 
-inline control::InputGain read_input_gain(Section& s) {
-  return s.choice("input_gain", "unnormalised", {"unnormalised", "normalised"}) == "normalised"
-             ? control::InputGain::normalised
-             : control::InputGain::unnormalised;
-}
-
 inline control::Algorithm read_kind(Section& s) {
-  const std::string alg = s.choice("algorithm", "", {"stw", "generalized", "variable_gain"});
-  return alg == "stw"           ? control::Algorithm::stw
-         : alg == "generalized" ? control::Algorithm::generalized
-                                : control::Algorithm::variable_gain;
+  if (!s.has("algorithm"))
+    s.fail("algorithm",
+           "missing (one of: " + sim::name_list<control::Algorithm>() + " is required)");
+  return s.choice("algorithm", control::Algorithm::stw);
 }
 
 /// Actuator limits of [actuators] (used by the cascade; the paper's law runs without limits).
@@ -207,15 +215,16 @@ struct Actuators {
 };
 
 /// [controllers.<name>]: the paper's single-loop law, exactly as designed (no actuator limits).
-inline sim::ControllerSpec read_controller(Section s, const std::string& name,
-                                           const GliderParameters<double>& nominal) {
-  sim::ControllerSpec c;
+inline sim::SingleLoopSpec read_controller(Section s, const std::string& name,
+                                           const GliderParameters<double>& nominal,
+                                           const Section& plant) {
+  sim::SingleLoopSpec c;
   c.name = name;
   const control::Algorithm kind = read_kind(s);
-  const control::Discretisation disc = read_discretisation(s);
+  const auto disc = s.choice("discretisation", control::Discretisation::explicit_euler);
   auto& pitch = c.params.pitch;
   pitch.c1 = s.positive("c1", 0, true);
-  pitch.input_gain = read_input_gain(s);
+  pitch.input_gain = s.choice("input_gain", control::InputGain::unnormalised);
   const bool known = s.flag("known_disturbance", false);
   pitch.known_disturbance = known;
   pitch.nominal = nominal;
@@ -224,18 +233,19 @@ inline sim::ControllerSpec read_controller(Section s, const std::string& name,
   buoy.known_disturbance = known;
   buoy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc);
   const Status st = c.params.validate();
-  if (!st) s.fail(st.error().field, to_message(st.error()));
+  if (!st) fail_params(s, plant, st.error());
   s.done();
   return c;
 }
 
 /// [cascade.<name>]: the cascade with its outer, inner and buoyancy loops and the actuators.
 inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
-                                     const GliderParameters<double>& nominal, const Actuators& a) {
+                                     const GliderParameters<double>& nominal, const Actuators& a,
+                                     const Section& plant) {
   sim::CascadeSpec c;
   c.name = name;
   const control::Algorithm kind = read_kind(s);
-  const control::Discretisation disc = read_discretisation(s);
+  const auto disc = s.choice("discretisation", control::Discretisation::explicit_euler);
   auto& p = c.params;
   p.c1 = s.positive("c1", 0, true);
   p.c_r = s.positive("c_r", 0, true);
@@ -253,7 +263,7 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
   p.buoyancy.m_b_min = a.m_b_min;
   p.buoyancy.m_b_max = a.m_b_max;
   const Status st = p.validate();
-  if (!st) s.fail(st.error().field, to_message(st.error()));
+  if (!st) fail_params(s, plant, st.error());
   s.done();
   return c;
 }
@@ -293,12 +303,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   auto& loop = sc.loop;
   loop.duration = top.positive("duration", 60.0);
   loop.sample_time = top.positive("sample_time", 1e-3);
-  loop.mode = top.choice("mode", "sampled", {"sampled", "continuous"}) == "continuous"
-                  ? sim::Mode::continuous
-                  : sim::Mode::sampled;
-  sc.integrator = top.choice("integrator", "rk4", {"rk4", "cvode"}) == "cvode"
-                      ? sim::Integrator::cvode
-                      : sim::Integrator::rk4;
+  loop.mode = top.choice("mode", sim::Mode::sampled);
+  sc.integrator = top.choice("integrator", sim::Integrator::rk4);
   const double substeps = top.number("rk4_substeps", 1);
   if (!(substeps >= 1 && substeps <= 1e6 && substeps == std::floor(substeps)))
     top.fail("rk4_substeps", "must be a whole number >= 1");
@@ -354,14 +360,10 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     if (!(act.m_b_min < act.m_b_max)) a.fail("m_b_max", "must exceed m_b_min");
     a.done();
   }
-  sc.structure = top.choice("structure", "cascade", {"cascade", "paper"}) == "paper"
-                     ? sim::Structure::paper
-                     : sim::Structure::cascade;
+  sc.structure = top.choice("structure", sim::Structure::cascade);
   {
     auto c = top.section("cvode");
-    sc.cvode.method = c.choice("method", "bdf", {"bdf", "adams"}) == "adams"
-                          ? sim::CvodeMethod::adams
-                          : sim::CvodeMethod::bdf;
+    sc.cvode.method = c.choice("method", sim::CvodeMethod::bdf);
     sc.cvode.rtol = c.positive("rtol", sc.cvode.rtol);
     sc.cvode.atol = c.positive("atol", sc.cvode.atol);
     sc.cvode.max_steps = long(c.positive("max_steps", double(sc.cvode.max_steps)));
@@ -370,31 +372,35 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     if (!st) c.fail(st.error().field, to_message(st.error()));
     c.done();
   }
-  {
-    auto cs = top.section("controllers");
-    const toml::table* t = root["controllers"].as_table();
-    if (!t || t->empty()) top.fail("controllers", "at least one controller table is required");
+  // Only the tables of the structure that flies are required; both may be present.
+  static const toml::table no_table;
+  const toml::table* plant_table = root["plant"].as_table();
+  const detail::Section plant_keys(plant_table ? *plant_table : no_table, "plant", file);
+  const auto read_named = [&](const char* table, auto read_one) {
+    auto cs = top.section(table);
     std::vector<std::string> names;
-    for (auto&& [k, v] : *t)
-      names.emplace_back(k.str());
+    if (const toml::table* t = root[table].as_table())
+      for (auto&& [k, v] : *t)
+        names.emplace_back(k.str());
     for (const auto& name : names) {
-      if (name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
+      if (name.empty() ||
+          name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
         cs.fail(name, "controller names use a-z, 0-9, '_' and '-' only");
-      sc.controllers.push_back(detail::read_controller(cs.section(name.c_str()), name, sc.plant));
+      read_one(cs.section(name.c_str()), name);
     }
     cs.done();
-  }
-  if (const toml::table* t = root["cascade"].as_table()) {
-    auto cs = top.section("cascade");
-    std::vector<std::string> names;
-    for (auto&& [k, v] : *t)
-      names.emplace_back(k.str());
-    for (const auto& name : names)
-      sc.cascades.push_back(detail::read_cascade(cs.section(name.c_str()), name, sc.plant, act));
-    cs.done();
-  } else if (sc.structure == sim::Structure::cascade) {
+    return !names.empty();
+  };
+  const bool has_single_loops = read_named("controllers", [&](detail::Section s, const auto& n) {
+    sc.single_loops.push_back(detail::read_controller(std::move(s), n, sc.plant, plant_keys));
+  });
+  const bool has_cascades = read_named("cascade", [&](detail::Section s, const auto& n) {
+    sc.cascades.push_back(detail::read_cascade(std::move(s), n, sc.plant, act, plant_keys));
+  });
+  if (sc.structure == sim::Structure::paper && !has_single_loops)
+    top.fail("controllers", "structure = \"paper\" needs [controllers.<name>] tables");
+  if (sc.structure == sim::Structure::cascade && !has_cascades)
     top.fail("cascade", "structure = \"cascade\" needs [cascade.<name>] tables");
-  }
   const Status st = loop.validate();
   if (!st) top.fail(st.error().field, to_message(st.error()));
   top.done();

@@ -10,59 +10,25 @@
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/control/table3_gains.hpp"
 #include "aug/model/trim.hpp"
-#include "aug/sim/closed_loop.hpp"
+#include "aug/sim/glider_plant.hpp"
 
 namespace aug_bench {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-/// [cascade.stw] / [cascade.vgstw] of nominal.toml with its [actuators].
+/// [cascade.stw] / [cascade.vgstw] of nominal.toml with its [actuators]: the shipped preset.
 template <class S>
 aug::control::CascadeParams<S> cascade_params(bool vgstw) {
   using aug::control::Algorithm;
-  aug::control::CascadeParams<S> p;
-  p.c1 = S(0.8);
-  p.c_r = S(10);
-  p.filter.omega_f = S(4);
-  p.filter.zeta = S(1);
-  p.r_p1_max = S(0.9 * 0.1);
-  p.filter.rate_max = S(0.05);
-  p.w1_max = S(4);
-  p.nominal = aug::GliderParameters<S>{};
-  if (vgstw) {
-    p.outer = aug::control::vgstw_gains(S(1), S(0.1), S(1));
-    p.inner = aug::control::vgstw_gains(S(4), S(16), S(1));
-    p.buoyancy.algorithm = aug::control::vgstw_gains(S(0.85), S(0.7), S(1));
-  } else {
-    p.outer.kind = p.inner.kind = p.buoyancy.algorithm.kind = Algorithm::stw;
-    p.outer.stw.k1 = S(1);
-    p.outer.stw.k2 = S(0.05);
-    p.inner.stw.k1 = S(4);
-    p.inner.stw.k2 = S(8);
-    p.buoyancy.algorithm.stw.k1 = S(0.85);
-    p.buoyancy.algorithm.stw.k2 = S(0.35);
-  }
-  p.buoyancy.u_b_max = S(0.025);
-  p.buoyancy.m_b_min = S(0);
-  p.buoyancy.m_b_max = S(2);
-  return p;
+  return aug::control::designed_cascade<S>(vgstw ? Algorithm::generalized : Algorithm::stw);
 }
 
 /// [controllers.stw] / [controllers.vgstw] of nominal.toml: the paper's single loop, Table 3.
 template <class S>
 aug::control::SingleLoopParams<S> single_loop_params(bool vgstw) {
-  const auto g = aug::control::table3<S>(aug::control::PaperScenario::nominal);
-  aug::control::SingleLoopParams<S> p;
-  p.pitch.c1 = g.c1;
-  p.pitch.nominal = aug::GliderParameters<S>{};
-  if (vgstw) {
-    p.pitch.algorithm = aug::control::vgstw_gains(g.gamma11, g.gamma12, g.gamma13);
-    p.buoyancy.algorithm = aug::control::vgstw_gains(g.gamma21, g.gamma22, g.gamma23);
-  } else {
-    p.pitch.algorithm = aug::control::stw_gains(g.gamma11, g.gamma12);
-    p.buoyancy.algorithm = aug::control::stw_gains(g.gamma21, g.gamma22);
-  }
-  return p;
+  using aug::control::Algorithm;
+  return aug::control::table3_single_loop<S>(aug::control::PaperScenario::nominal,
+                                             vgstw ? Algorithm::generalized : Algorithm::stw);
 }
 
 /// The nominal manoeuvre's start state and references (-25 deg dive to the +25 deg climb trim).

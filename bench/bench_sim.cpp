@@ -1,16 +1,14 @@
-// Whole 60 s runs of data/scenarios/nominal.toml through sim::simulate, per mode (sampled,
-// continuous), integrator (rk4, cvode) and cascade controller (stw, vgstw), without I/O: the
-// recorder stores into a pre-reserved vector (as aug_sim does) or only counts. Plus what aug_sim
-// does around a run: parsing the scenario file, the metrics, the CSV text of a trace.
+// Whole 60 s runs of data/scenarios/nominal.toml through sim::run (as aug_sim flies them, online
+// metrics included), per mode (sampled, continuous), integrator (rk4, cvode) and cascade
+// controller (stw, vgstw), without I/O: the recorder stores into a pre-reserved vector or only
+// counts. Plus what aug_sim does around a run: parsing the scenario file, the CSV text of a trace.
 #include <benchmark/benchmark.h>
 #include <sstream>
 
 #include <string>
 #include <vector>
 
-#include "aug/sim/closed_loop.hpp"
-#include "aug/sim/cvode_plant_integrator.hpp"
-#include "aug/sim/metrics.hpp"
+#include "aug/sim/run.hpp"
 #include "csv_writer.hpp"
 #include "scenario_file.hpp"
 
@@ -31,31 +29,16 @@ enum class Recorder { store, count };
 
 struct Setup {
   aug::sim::Scenario sc;
-  aug::GliderState<double> x0;
-  aug::control::GliderReference<double> ref;
 
   Setup(Mode mode, Integrator integrator) : sc(nominal()) {
     sc.loop.mode = mode;
     sc.integrator = integrator;
-    x0 = aug::compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed).value().state();
-    const auto xr = aug::compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed);
-    ref.pitch.theta_d = xr.value().theta;
-    ref.buoyancy.m_b_d = xr.value().m_b;
   }
 };
 
-// One run as aug_sim's run_one does it (controller created, CVODE constructed per run), minus the
-// metrics and the file.
 template <class Record>
 aug::sim::RunResult run(const Setup& s, std::size_t controller, Record&& record) {
-  auto loop =
-      aug::control::CascadeController<double>::create(s.sc.cascades[controller].params).value();
-  if (s.sc.integrator == Integrator::cvode) {
-    aug::sim::CvodePlantIntegrator cvode(s.sc.cvode);
-    return aug::sim::simulate(s.sc.plant, loop, s.x0, s.ref, s.sc.loop, cvode, record);
-  }
-  return aug::sim::simulate(s.sc.plant, loop, s.x0, s.ref, s.sc.loop,
-                            aug::sim::Rk4PlantIntegrator{s.sc.loop.rk4_substeps}, record);
+  return aug::sim::run(s.sc, s.sc.cascades[controller].name, record).result;
 }
 
 void scenario(benchmark::State& st, Mode mode, Integrator integrator, std::size_t controller,
@@ -112,7 +95,10 @@ void trace_csv(benchmark::State& st) {
   std::size_t bytes = 0;
   for (auto _ : st) {
     std::ostringstream out;
-    aug::apps::write_trace_csv(out, rows, 1);
+    aug::apps::CsvTraceWriter<TraceRow> writer(out, 1);
+    for (const auto& r : rows)
+      writer.add(r);
+    writer.finish();
     bytes = std::size_t(out.tellp());
     benchmark::DoNotOptimize(bytes);
   }

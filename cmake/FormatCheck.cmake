@@ -3,8 +3,7 @@
 file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR}
      ${SOURCE_DIR}/include/*.hpp ${SOURCE_DIR}/include/*.h ${SOURCE_DIR}/apps/*.cpp
      ${SOURCE_DIR}/apps/*.hpp ${SOURCE_DIR}/tests/*.cpp ${SOURCE_DIR}/tests/*.hpp
-     ${SOURCE_DIR}/tests/*.c ${SOURCE_DIR}/bench/*.cpp ${SOURCE_DIR}/embedded/*.cpp
-     ${SOURCE_DIR}/embedded/*.c ${SOURCE_DIR}/embedded/*.h
+     ${SOURCE_DIR}/tests/*.c ${SOURCE_DIR}/bench/*.cpp ${SOURCE_DIR}/bench/*.hpp
      ${SOURCE_DIR}/capi/*.cpp ${SOURCE_DIR}/capi/*.h ${SOURCE_DIR}/tests/*.h)
 list(FILTER files EXCLUDE REGEX "^build")
 set(bad "")

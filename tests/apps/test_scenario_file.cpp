@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/cvode_plant_integrator.hpp"
+#include "aug/sim/run.hpp"
 
 namespace {
 
@@ -32,26 +32,14 @@ std::vector<fs::path> shipped_scenarios() {
   return files;
 }
 
-// What aug_sim does for one (scenario, controller) pair.
-template <class Loop>
-aug::sim::RunResult run(const aug::sim::Scenario& sc, Loop& loop, aug::sim::Integrator integrator,
+// What aug_sim does for one (scenario, controller) pair: sim::run, the rows kept.
+aug::sim::RunResult run(aug::sim::Scenario sc, const std::string& name,
+                        aug::sim::Integrator integrator, aug::sim::Structure structure,
                         std::vector<aug::sim::TraceRow>& rows) {
-  const auto x0 = aug::compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed);
-  const auto xr = aug::compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed);
-  REQUIRE(x0.ok());
-  REQUIRE(xr.ok());
-  aug::control::GliderReference<double> ref;
-  ref.pitch.theta_d = xr.value().theta;
-  ref.buoyancy.m_b_d = xr.value().m_b;
+  sc.integrator = integrator;
+  sc.structure = structure;
   rows.clear();
-  auto record = [&](const aug::sim::TraceRow& r) { rows.push_back(r); };
-  if (integrator == aug::sim::Integrator::cvode) {
-    aug::sim::CvodePlantIntegrator cvode(sc.cvode);
-    REQUIRE(cvode.status().ok());
-    return aug::sim::simulate(sc.plant, loop, x0.value().state(), ref, sc.loop, cvode, record);
-  }
-  return aug::sim::simulate(sc.plant, loop, x0.value().state(), ref, sc.loop,
-                            aug::sim::Rk4PlantIntegrator{sc.loop.rk4_substeps}, record);
+  return aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) { rows.push_back(r); }).result;
 }
 
 // The message of the ScenarioError that reading `fixture` throws ("" if it does not throw).
@@ -85,7 +73,7 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
     REQUIRE_NOTHROW(sc = read_scenario_file(file));
     CHECK(sc.name == file.stem().string());
     CHECK_FALSE(sc.description.empty());
-    REQUIRE_FALSE((sc.controllers.empty() && sc.cascades.empty()));
+    REQUIRE_FALSE((sc.single_loops.empty() && sc.cascades.empty()));
     sc.loop.duration = 0.2;
     REQUIRE(sc.loop.validate().ok());
     const long expected = std::lround(0.2 / sc.loop.sample_time) + 1;
@@ -94,11 +82,8 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
     for (const auto& spec : sc.cascades) {
       INFO("cascade " << spec.name);
       for (auto integ : integrators) {
-        auto loop = aug::control::CascadeController<double>::create(spec.params);
-        REQUIRE(loop.ok());
-        auto c = loop.value();
         std::vector<aug::sim::TraceRow> rows;
-        const auto res = run(sc, c, integ, rows);
+        const auto res = run(sc, spec.name, integ, aug::sim::Structure::cascade, rows);
         INFO("reason: " << res.reason);
         CHECK(res.status == RunStatus::ok);
         CHECK(res.samples == expected);
@@ -110,14 +95,11 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
     if (sc.structure == aug::sim::Structure::cascade) CHECK_FALSE(sc.cascades.empty());
     // The paper's single loop: may hit the moving-mass rail within 0.2 s, but never fails to
     // integrate, and the trace ends at the reported time.
-    for (const auto& spec : sc.controllers) {
+    for (const auto& spec : sc.single_loops) {
       INFO("paper controller " << spec.name);
       for (auto integ : integrators) {
-        auto loop = aug::control::SingleLoopController<double>::create(spec.params);
-        REQUIRE(loop.ok());
-        auto c = loop.value();
         std::vector<aug::sim::TraceRow> rows;
-        const auto res = run(sc, c, integ, rows);
+        const auto res = run(sc, spec.name, integ, aug::sim::Structure::paper, rows);
         INFO("reason: " << res.reason);
         CHECK(res.status != RunStatus::solver);
         CHECK(res.samples == long(rows.size()));
@@ -141,10 +123,10 @@ TEST_CASE("scenario files: the shipped files say what the paper says", "[apps][s
   CHECK(nominal.loop.envelope.alpha_max == Approx(20 * kDeg));
   CHECK(nominal.loop.events.empty());
   CHECK(nominal.loop.disturbance.a1 == 0.0);
-  REQUIRE(nominal.controllers.size() >= 2);
-  const auto vg = std::find_if(nominal.controllers.begin(), nominal.controllers.end(),
+  REQUIRE(nominal.single_loops.size() >= 2);
+  const auto vg = std::find_if(nominal.single_loops.begin(), nominal.single_loops.end(),
                                [](const auto& c) { return c.name == "vgstw"; });
-  REQUIRE(vg != nominal.controllers.end());
+  REQUIRE(vg != nominal.single_loops.end());
   CHECK(vg->params.pitch.c1 == 1.4);
   CHECK(vg->params.pitch.algorithm.kind == aug::control::Algorithm::generalized);
   CHECK(vg->params.pitch.algorithm.generalized.k1 == 9.0);
@@ -168,8 +150,8 @@ TEST_CASE("scenario files: the minimal fixture is valid", "[apps][scenario]") {
   const auto sc = read_scenario_file(kFixtures / "minimal.toml");
   CHECK(sc.name == "minimal");
   CHECK(sc.loop.duration == 0.2);
-  REQUIRE(sc.controllers.size() == 1);
-  CHECK(sc.controllers[0].params.pitch.algorithm.stw.k1 == 9.0);
+  REQUIRE(sc.single_loops.size() == 1);
+  CHECK(sc.single_loops[0].params.pitch.algorithm.stw.k1 == 9.0);
 }
 
 TEST_CASE("scenario files: each kind of error names the file, the key and the problem",

@@ -1,4 +1,4 @@
-#include "aug/sim/closed_loop.hpp"
+#include "aug/sim/glider_plant.hpp"
 
 #include <catch2/catch.hpp>
 

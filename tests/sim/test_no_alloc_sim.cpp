@@ -3,7 +3,7 @@
 // counting versions and, on glibc without AddressSanitizer, also malloc/calloc/realloc (SUNDIALS
 // is C and allocates with malloc, which a counting operator new never sees). Everything a run
 // needs (scenario, controller, trace vector, CVODE stepper) is set up before counting starts;
-// only the sim::simulate call is counted.
+// only the closed loop inside sim::run is counted.
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -12,9 +12,8 @@
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/table3_gains.hpp"
 #include "aug/model/trim.hpp"
-#include "aug/sim/closed_loop.hpp"
-#include "aug/sim/cvode_plant_integrator.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/sim/glider_plant.hpp"
+#include "aug/sim/run.hpp"
 
 #include "../support/allocation_counter.hpp"
 
@@ -51,23 +50,8 @@ aug::sim::Scenario make_scenario(Mode mode, Integrator integrator) {
   sc.integrator = integrator;
   aug::sim::CascadeSpec c;
   c.name = "stw";
-  auto& p = c.params;
-  p.c1 = 0.8;
-  p.c_r = 10;
-  p.filter.omega_f = 4;
-  p.filter.rate_max = 0.05;
-  p.r_p1_max = 0.09;
-  p.w1_max = 4;
-  p.nominal = sc.plant;
-  p.outer.stw.k1 = 1;
-  p.outer.stw.k2 = 0.05;
-  p.inner.stw.k1 = 4;
-  p.inner.stw.k2 = 8;
-  p.buoyancy.algorithm.stw.k1 = 0.85;
-  p.buoyancy.algorithm.stw.k2 = 0.35;
-  p.buoyancy.u_b_max = 0.2;
-  p.buoyancy.m_b_min = 0;
-  p.buoyancy.m_b_max = 2;
+  c.params = aug::control::designed_cascade<double>(aug::control::Algorithm::stw);
+  c.params.buoyancy.u_b_max = 0.2;  // the disturbance scenario's pump
   sc.cascades.push_back(c);
   return sc;
 }
@@ -78,39 +62,27 @@ struct Run {
   std::size_t rows = 0;
 };
 
-/// Sets up everything, then counts during sim::simulate only.
-template <class Loop>
-Run run_counted(const aug::sim::Scenario& sc, Loop loop) {
+/// Flies the scenario through sim::run and counts the allocations of the closed loop itself:
+/// from the first recorded sample to the last (set-up before and metrics after are not counted;
+/// the recorder only snapshots the counter).
+Run run_counted(const aug::sim::Scenario& sc) {
   REQUIRE(sc.loop.validate().ok());
-  const auto x0 = aug::compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed).value();
-  const auto xr = aug::compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed).value();
-  aug::control::GliderReference<double> ref;
-  ref.pitch.theta_d = xr.theta;
-  ref.buoyancy.m_b_d = xr.m_b;
-  std::vector<TraceRow> rows;
-  rows.reserve(std::size_t(sc.loop.duration / sc.loop.sample_time) + 2);
-  const auto record = [&rows](const TraceRow& r) { rows.push_back(r); };
   Run run;
-  if (sc.integrator == Integrator::cvode) {
-    aug::sim::CvodePlantIntegrator cvode(sc.cvode);  // allocates: before counting
-    REQUIRE(cvode.status().ok());
-    run.allocations = counting([&] {
-      run.result = aug::sim::simulate(sc.plant, loop, x0.state(), ref, sc.loop, cvode, record);
-    });
-  } else {
-    const aug::sim::Rk4PlantIntegrator rk4{sc.loop.rk4_substeps};
-    run.allocations = counting([&] {
-      run.result = aug::sim::simulate(sc.plant, loop, x0.state(), ref, sc.loop, rk4, record);
-    });
-  }
-  run.rows = rows.size();
+  Allocations first{}, last{};
+  aug::test::start_counting();
+  const auto out = aug::sim::run(sc, sc.controller_names().front(), [&](const TraceRow&) {
+    (run.rows == 0 ? first : last) = aug::test::current_count();
+    ++run.rows;
+  });
+  aug::test::stop_counting();
+  run.result = out.result;
+  run.allocations.new_calls = last.new_calls - first.new_calls;
+  run.allocations.malloc_calls = last.malloc_calls - first.malloc_calls;
   return run;
 }
 
 Run run_cascade(Mode mode, Integrator integrator) {
-  const auto sc = make_scenario(mode, integrator);
-  return run_counted(
-      sc, aug::control::CascadeController<double>::create(sc.cascades[0].params).value());
+  return run_counted(make_scenario(mode, integrator));
 }
 
 void report(const char* what, const Run& r) {
@@ -160,14 +132,12 @@ TEST_CASE("continuous RK4: no heap allocation inside sim::simulate", "[sim][no_a
 TEST_CASE("sampled RK4, paper single loop up to its envelope exit: no heap allocation",
           "[sim][no_alloc]") {
   // the envelope-exit path (status text written with snprintf) runs inside the counted call
-  const auto sc = make_scenario(Mode::sampled, Integrator::rk4);
-  const auto g = aug::control::table3<double>(aug::control::PaperScenario::nominal);
-  aug::control::SingleLoopParams<double> p;
-  p.pitch.c1 = g.c1;
-  p.pitch.nominal = sc.plant;
-  p.pitch.algorithm = aug::control::vgstw_gains(g.gamma11, g.gamma12, g.gamma13);
-  p.buoyancy.algorithm = aug::control::vgstw_gains(g.gamma21, g.gamma22, g.gamma23);
-  const Run r = run_counted(sc, aug::control::SingleLoopController<double>::create(p).value());
+  auto sc = make_scenario(Mode::sampled, Integrator::rk4);
+  sc.structure = aug::sim::Structure::paper;
+  sc.single_loops.push_back(
+      {"vgstw", aug::control::table3_single_loop<double>(aug::control::PaperScenario::nominal,
+                                                         aug::control::Algorithm::generalized)});
+  const Run r = run_counted(sc);
   report("sampled RK4 (paper single loop, to the envelope exit)", r);
   REQUIRE(r.result.status == RunStatus::envelope);
   CHECK(r.allocations.new_calls == 0);

@@ -10,6 +10,8 @@
 
 namespace aug::sim {
 
+/// For a plant of N states (default: the glider's).
+template <int N = state::size>
 class CvodePlantIntegrator {
  public:
   explicit CvodePlantIntegrator(const CvodeOptions& options) : stepper_(options) {}
@@ -18,7 +20,7 @@ class CvodePlantIntegrator {
   CvodeStats stats() const noexcept { return stepper_.stats(); }
 
   template <class System>
-  AdvanceResult operator()(System& sys, GliderState<double>& x, double t0, double t1) {
+  AdvanceResult operator()(System& sys, Eigen::Matrix<double, N, 1>& x, double t0, double t1) {
     AdvanceResult r;
     const CvodeResult c = stepper_.integrate(sys, x, t0, t1);
     if (!c.ok()) {
@@ -30,7 +32,7 @@ class CvodePlantIntegrator {
   }
 
  private:
-  CvodeStepper<state::size> stepper_;
+  CvodeStepper<N> stepper_;
 };
 
 }  // namespace aug::sim

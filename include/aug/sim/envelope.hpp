@@ -1,12 +1,14 @@
 #pragma once
-// The region where the model is valid. A run that leaves it is stopped (or, on request, flagged
-// and continued) with the time and the reason, instead of writing garbage.
+// The glider's envelope: the region where the model is valid. A run that leaves it is stopped
+// (or, on request, flagged and continued) with the time and the reason, instead of writing
+// garbage.
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "aug/model/glider.hpp"
+#include "aug/sim/closed_loop.hpp"
 
 namespace aug::sim {
 
@@ -16,18 +18,12 @@ struct EnvelopeLimits {
   double alpha_max = 0.35;
   double r_p1_max = std::numeric_limits<double>::infinity();  ///< moving-mass rail |r_p1| [m]
 
-  Status validate() const noexcept {
+  [[nodiscard]] Status validate() const noexcept {
     if (!std::isfinite(v1_min)) return Error{"v1_min", "must be finite", v1_min};
     if (!(alpha_max > 0)) return Error{"alpha_max", "must be > 0", alpha_max};
     if (!(r_p1_max > 0)) return Error{"r_p1_max", "must be > 0 (inf: no rail)", r_p1_max};
     return Ok{};
   }
-};
-
-/// Why a state is outside the envelope; empty reason = inside.
-struct EnvelopeCheck {
-  bool inside = true;
-  char reason[96] = {};
 };
 
 inline EnvelopeCheck check_envelope(const EnvelopeLimits& lim,

@@ -8,8 +8,8 @@
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/model/trim.hpp"
-#include "aug/sim/closed_loop.hpp"
 #include "aug/sim/cvode_options.hpp"
+#include "aug/sim/glider_plant.hpp"
 
 namespace aug::sim {
 
@@ -24,11 +24,13 @@ struct GlideSpec {
 /// Which pitch structure flies: the paper's single loop or the cascade (docs/cascade.md).
 enum class Structure { cascade, paper };
 
-struct ControllerSpec {
+/// One controller of the paper's single-loop structure, by name.
+struct SingleLoopSpec {
   std::string name;  ///< e.g. "stw", "vgstw": the trace is <scenario>_<name>.csv
   control::SingleLoopParams<double> params{};  ///< [controllers.<name>]: the paper's law
 };
 
+/// One controller of the cascade structure, by name.
 struct CascadeSpec {
   std::string name;
   control::CascadeParams<double> params{};  ///< [cascade.<name>]
@@ -44,8 +46,20 @@ struct Scenario {
   Integrator integrator = Integrator::rk4;
   CvodeOptions cvode{};
   Structure structure = Structure::cascade;
-  std::vector<ControllerSpec> controllers;  ///< the paper's single loop, by name
-  std::vector<CascadeSpec> cascades;        ///< the cascade, by name
+  std::vector<SingleLoopSpec> single_loops;  ///< the paper's single loop, by name
+  std::vector<CascadeSpec> cascades;         ///< the cascade, by name
+
+  /// Names of the controllers of the structure that flies, in file order.
+  std::vector<std::string> controller_names() const {
+    std::vector<std::string> names;
+    if (structure == Structure::paper)
+      for (const auto& c : single_loops)
+        names.push_back(c.name);
+    else
+      for (const auto& c : cascades)
+        names.push_back(c.name);
+    return names;
+  }
 };
 
 }  // namespace aug::sim

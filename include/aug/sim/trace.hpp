@@ -1,5 +1,9 @@
 #pragma once
-// One row of a simulation trace: everything aug_sim writes per control sample (SI units, rad).
+// One row of a glider simulation trace and the one declaration of its columns (name, unit,
+// meaning, accessor): the CSV header and rows, `aug_sim --list-columns`, the docs table and the
+// plot tool all come from `Columns<TraceRow>::list`. Adding a column is one line there.
+
+#include <array>
 
 #include "aug/model/state.hpp"
 
@@ -14,6 +18,56 @@ struct TraceRow {
   double delta1 = 0, delta2 = 0;  ///< disturbances added to w1, u_b at t [m/s^2, kg/s]
   double s1 = 0, s2 = 0;          ///< sliding variables [rad/s, kg]
   double z1 = 0, z2 = 0;          ///< super-twisting integrals of the pitch and buoyancy loops
+};
+
+/// One column of a trace: what the CSV header, the docs and the plot tool show, and its value.
+template <class Row>
+struct Column {
+  const char* name;
+  const char* unit;
+  const char* meaning;
+  double (*get)(const Row&);
+};
+
+/// Columns<Row>::list: the columns of a row type, in file order.
+template <class Row>
+struct Columns;
+
+template <>
+struct Columns<TraceRow> {
+  using R = TraceRow;
+  static constexpr std::array<Column<R>, 24> list{{
+      {"t", "s", "time", [](const R& r) { return r.t; }},
+      {"theta", "rad", "pitch angle", [](const R& r) { return r.x[state::theta]; }},
+      {"omega2", "rad/s", "pitch rate", [](const R& r) { return r.x[state::omega2]; }},
+      {"v1", "m/s", "hull-frame velocity, forward", [](const R& r) { return r.x[state::v1]; }},
+      {"v3", "m/s", "hull-frame velocity, down", [](const R& r) { return r.x[state::v3]; }},
+      {"r_p1", "m", "moving-mass position", [](const R& r) { return r.x[state::r_p1]; }},
+      {"r_p1_dot", "m/s", "moving-mass speed", [](const R& r) { return r.x[state::r_p1_dot]; }},
+      {"m_b", "kg", "ballast mass", [](const R& r) { return r.x[state::m_b]; }},
+      {"x", "m", "horizontal position", [](const R& r) { return r.x[state::x]; }},
+      {"z", "m", "depth (down positive)", [](const R& r) { return r.x[state::z]; }},
+      {"m_em", "kg", "net buoyancy, heavy positive", [](const R& r) { return r.m_em; }},
+      {"alpha", "rad", "angle of attack", [](const R& r) { return r.alpha; }},
+      {"xi", "rad", "glide angle", [](const R& r) { return r.xi; }},
+      {"V", "m/s", "speed", [](const R& r) { return r.V; }},
+      {"theta_ref", "rad", "pitch reference theta_d", [](const R& r) { return r.theta_ref; }},
+      {"m_em_ref", "kg", "net-buoyancy reference", [](const R& r) { return r.m_em_ref; }},
+      {"w1", "m/s^2", "moving-mass acceleration command, held until the next row",
+       [](const R& r) { return r.w1; }},
+      {"u_b", "kg/s", "ballast-rate command, held until the next row",
+       [](const R& r) { return r.u_b; }},
+      {"delta1", "m/s^2", "disturbance added to w1 at t", [](const R& r) { return r.delta1; }},
+      {"delta2", "kg/s", "disturbance added to u_b at t", [](const R& r) { return r.delta2; }},
+      {"s1", "rad/s", "pitch sliding variable", [](const R& r) { return r.s1; }},
+      {"s2", "kg", "buoyancy sliding variable", [](const R& r) { return r.s2; }},
+      {"z1", "rad/s^2 or m/s^2",
+       "pitch super-twisting integral used for this row's output (cascade outer loop: rad/s^2; "
+       "paper law: m/s^2)",
+       [](const R& r) { return r.z1; }},
+      {"z2", "kg/s", "buoyancy super-twisting integral used for this row's output",
+       [](const R& r) { return r.z2; }},
+  }};
 };
 
 }  // namespace aug::sim

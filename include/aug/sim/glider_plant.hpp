@@ -1,0 +1,130 @@
+#pragma once
+// The simulated glider as a plant of the closed loop (aug/sim/closed_loop.hpp): the corrected
+// model (aug/model/glider.hpp) in a world with the paper's matched disturbances, parameter events
+// and the envelope of the model's valid region. One TraceRow per control sample.
+
+#include <cstddef>
+#include <vector>
+
+#include "aug/control/single_loop_controller.hpp"
+#include "aug/model/glider.hpp"
+#include "aug/sim/closed_loop.hpp"
+#include "aug/sim/disturbance.hpp"
+#include "aug/sim/envelope.hpp"
+#include "aug/sim/trace.hpp"
+
+namespace aug::sim {
+
+/// The glider's world: what the plant meets besides its own dynamics.
+struct GliderWorld {
+  Disturbance disturbance{};
+  std::vector<ParameterEvent> events{};
+  EnvelopeLimits envelope{};
+  /// Tell the controller the disturbance (the paper's "known disturbance" variant only).
+  bool disturbance_known_to_controller = false;
+
+  [[nodiscard]] Status validate() const noexcept {
+    double previous_t = 0;
+    for (const auto& e : events) {
+      if (!std::isfinite(e.t) || e.t < 0) return Error{"events.t", "must be >= 0", e.t};
+      if (e.t < previous_t)  // applied in list order: an earlier time listed later would wait
+        return Error{"events.t", "must not precede the previous event", e.t, true, previous_t};
+      previous_t = e.t;
+      if (!std::isfinite(e.hydro_factor) || !(e.hydro_factor > 0))
+        return Error{"events.hydro_factor", "must be > 0", e.hydro_factor};
+    }
+    if (!std::isfinite(disturbance.a1))
+      return Error{"disturbance.a1", "must be finite", disturbance.a1};
+    if (!std::isfinite(disturbance.a2))
+      return Error{"disturbance.a2", "must be finite", disturbance.a2};
+    if (!std::isfinite(disturbance.omega))
+      return Error{"disturbance.omega", "must be finite", disturbance.omega};
+    return envelope.validate();
+  }
+};
+
+/// Timing and world of one glider run.
+struct ClosedLoopOptions : LoopOptions, GliderWorld {
+  [[nodiscard]] Status validate() const noexcept {
+    const Status st = LoopOptions::validate();
+    return st ? GliderWorld::validate() : st;
+  }
+};
+
+class GliderPlant {
+ public:
+  using State = GliderState<double>;
+  using Input = GliderInput<double>;
+  using Reference = control::GliderReference<double>;
+  using Known = control::KnownDisturbance<double>;
+  using Row = TraceRow;
+
+  GliderPlant(const GliderParameters<double>& p, const GliderWorld& world)
+      : model_(p), nominal_(p.hydro), world_(&world) {}
+
+  const GliderModel<double>& model() const noexcept { return model_; }
+
+  /// Events due at t change the plant's hydrodynamic coefficients (in list order).
+  void apply_events(double t) noexcept {
+    const auto& ev = world_->events;
+    while (next_event_ < ev.size() && ev[next_event_].t <= t + 1e-12) {
+      model_.set_hydrodynamics(nominal_.scaled(ev[next_event_].hydro_factor));
+      ++next_event_;
+    }
+  }
+
+  State derivative(double t, const State& x, const Input& u) const noexcept {
+    return model_.derivative(t, x, u + world_->disturbance.input(t, x));
+  }
+  Input disturbance(double t, const State& x) const noexcept {
+    return Input(world_->disturbance.delta1(t, x), world_->disturbance.delta2(t, x));
+  }
+  Known known(const Input& d) const noexcept {
+    if (!world_->disturbance_known_to_controller) return {};
+    return {d[input::w1], d[input::u_b]};
+  }
+  EnvelopeCheck check(const State& x) const noexcept { return check_envelope(world_->envelope, x); }
+
+  template <class Sample>
+  TraceRow row(double t, const State& x, const Reference& ref, const Sample& cs,
+               const Input& d) const noexcept {
+    TraceRow r;
+    r.t = t;
+    r.x = x;
+    r.m_em = model_.m_em(x);
+    r.alpha = GliderModel<double>::alpha(x);
+    r.xi = GliderModel<double>::xi(x);
+    r.V = GliderModel<double>::speed(x);
+    r.theta_ref = ref.pitch.theta_d;
+    State xr = x;
+    xr[state::m_b] = ref.buoyancy.m_b_d;
+    r.m_em_ref = model_.m_em(xr);
+    r.w1 = cs.u[input::w1];
+    r.u_b = cs.u[input::u_b];
+    r.delta1 = d[input::w1];
+    r.delta2 = d[input::u_b];
+    r.s1 = cs.s1;
+    r.s2 = cs.s2;
+    r.z1 = cs.z1;
+    r.z2 = cs.z2;
+    return r;
+  }
+
+ private:
+  GliderModel<double> model_;
+  Hydrodynamics<double> nominal_;
+  const GliderWorld* world_;
+  std::size_t next_event_ = 0;
+};
+
+/// The glider closed loop from plant parameters and options (builds the GliderPlant).
+template <class Loop, class Advance, class Record>
+RunResult simulate(const GliderParameters<double>& plant_params, Loop& loop,
+                   const GliderState<double>& x0, const control::GliderReference<double>& ref,
+                   const ClosedLoopOptions& o, Advance&& advance, Record&& record) {
+  GliderPlant plant(plant_params, o);
+  return simulate(plant, loop, x0, ref, static_cast<const LoopOptions&>(o),
+                  std::forward<Advance>(advance), std::forward<Record>(record));
+}
+
+}  // namespace aug::sim

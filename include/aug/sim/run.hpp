@@ -1,0 +1,91 @@
+#pragma once
+// The one scenario runner: trim -> reference -> controller -> closed loop -> metrics, for one
+// named controller of a scenario. aug_sim, the tests, the benchmarks and the no-allocation test
+// all fly scenarios through run(). Needs SUNDIALS (target aug::cvode) for the CVODE integrator.
+
+#include <stdexcept>
+#include <string>
+
+#include "aug/core/error_message.hpp"
+#include "aug/model/trim.hpp"
+#include "aug/sim/cvode_plant_integrator.hpp"
+#include "aug/sim/glider_plant.hpp"
+#include "aug/sim/metrics.hpp"
+#include "aug/sim/scenario.hpp"
+
+namespace aug::sim {
+
+struct RunOutcome {
+  RunResult result{};
+  Metrics metrics{};
+};
+
+/// The start state and references of a scenario (its trims; the reader has checked them).
+struct Manoeuvre {
+  GliderState<double> x0 = GliderState<double>::Zero();
+  control::GliderReference<double> ref{};
+};
+
+inline Manoeuvre manoeuvre(const Scenario& sc) {
+  const auto x0 = compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed);
+  const auto xr = compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed);
+  if (!x0) throw std::invalid_argument("initial: " + to_message(x0.error()));
+  if (!xr) throw std::invalid_argument("reference: " + to_message(xr.error()));
+  Manoeuvre m;
+  m.x0 = x0.value().state();
+  m.ref.pitch.theta_d = xr.value().theta;
+  m.ref.buoyancy.m_b_d = xr.value().m_b;
+  return m;
+}
+
+namespace detail {
+template <class Spec>
+const Spec& find_spec(const std::vector<Spec>& specs, const std::string& name) {
+  for (const auto& s : specs)
+    if (s.name == name) return s;
+  throw std::invalid_argument("no controller '" + name + "'");
+}
+
+template <class Loop, class Record>
+RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, Record& record) {
+  const Manoeuvre m = manoeuvre(sc);
+  MetricsAccumulator metrics = MetricsAccumulator::for_sample_time(o.sample_time);
+  auto rec = [&](const TraceRow& r) {
+    metrics.add(r);
+    record(r);
+  };
+  RunOutcome out;
+  if (sc.integrator == Integrator::cvode) {
+    CvodePlantIntegrator<> cvode(sc.cvode);
+    if (const Status st = cvode.status(); !st) throw std::runtime_error(to_message(st.error()));
+    out.result = simulate(sc.plant, loop, m.x0, m.ref, o, cvode, rec);
+  } else {
+    out.result = simulate(sc.plant, loop, m.x0, m.ref, o, Rk4PlantIntegrator{o.rk4_substeps}, rec);
+  }
+  out.metrics = metrics.result();
+  return out;
+}
+}  // namespace detail
+
+/// Flies controller `name` of the scenario's structure; `record(const TraceRow&)` sees each row.
+/// Throws std::invalid_argument for a name the scenario does not define.
+template <class Record>
+RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
+  ClosedLoopOptions o = sc.loop;
+  if (sc.structure == Structure::paper) {
+    const SingleLoopSpec& spec = detail::find_spec(sc.single_loops, name);
+    o.disturbance_known_to_controller =
+        spec.params.pitch.known_disturbance || spec.params.buoyancy.known_disturbance;
+    const auto created = control::SingleLoopController<double>::create(spec.params);
+    if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
+    auto loop = created.value();
+    return detail::fly(sc, loop, o, record);
+  }
+  const CascadeSpec& spec = detail::find_spec(sc.cascades, name);
+  const auto created = control::CascadeController<double>::create(spec.params);
+  if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
+  auto loop = created.value();
+  return detail::fly(sc, loop, o, record);
+}
+
+}  // namespace aug::sim
