@@ -7,6 +7,14 @@
 //   s_r = c_r (r_p1 - r_ref) + (r_p1_dot - r_ref_dot)
 // commands the mass acceleration w1 (input gain exactly 1, where the matched delta1 enters).
 // The moving mass is then a controlled state, not the unstable zero dynamics of the paper's law.
+//
+// Command-filter compensation (Farrell et al. 2009): r_c reaches the mass through the filter and
+// the inner loop, so the model's s1_dot is v + D (r_p1 - r_c) - g1 w1, not v (relative degree 3
+// from v to s1: a super-twisting loop on s1 has a limit cycle for every gain). The compensator
+//   xi_dot = -k_xi xi + D (r_p1 - r_c) - g1 (r_ref_ddot - c_r e_r_dot)
+// (the inner loop's nominal mass acceleration, so the matched delta1 is not re-injected) takes
+// that lag out: the outer algorithm runs on s1_bar = s1 - xi, with
+//   s1_bar_dot = v + k_xi xi + model error            (relative degree one in v).
 // Buoyancy is the paper's loop (BuoyancyController). Same STW / VGSTW algorithms in every loop.
 
 #include <Eigen/Core>
@@ -22,7 +30,8 @@ namespace aug::control {
 template <class Scalar>
 struct CascadeParams {
   Scalar c1{};                           ///< outer surface slope [1/s]
-  AlgorithmParams<Scalar> outer{};       ///< on s1; output v in rad/s^2 (s1_dot = v)
+  AlgorithmParams<Scalar> outer{};       ///< on s1_bar = s1 - xi; output v in rad/s^2
+  Scalar k_xi = Scalar(5);               ///< compensator pole [1/s] (docs/cascade.md)
   Scalar r_p1_max = Scalar(0.1);         ///< rail: |r_c| <= r_p1_max [m]
   CommandFilterParams<Scalar> filter{};  ///< rate_max is the mass speed bound [m/s]
   Scalar c_r{};                          ///< inner surface slope [1/s]
@@ -35,6 +44,9 @@ struct CascadeParams {
     using aug::detail::is_finite;
     if (!is_finite(c1) || !(c1 > Scalar(0)))
       return Error{"c1", "must be positive and finite", static_cast<double>(c1)};
+    if (!is_finite(k_xi) || !(k_xi > Scalar(0)))
+      return Error{"k_xi", "compensator pole must be positive and finite",
+                   static_cast<double>(k_xi)};
     if (!is_finite(c_r) || !(c_r > Scalar(0)))
       return Error{"c_r", "must be positive and finite", static_cast<double>(c_r)};
     if (!is_finite(r_p1_max) || !(r_p1_max > Scalar(0)))
@@ -55,8 +67,8 @@ class CascadeController {
  public:
   using Params = CascadeParams<Scalar>;
   using State = GliderState<Scalar>;
-  /// [z1 (outer pitch), z2 (buoyancy), z_r (inner), r_ref, r_ref_dot]
-  static constexpr int integral_count = 5;
+  /// [z1 (outer pitch), z2 (buoyancy), z_r (inner), r_ref, r_ref_dot, xi (compensator)]
+  static constexpr int integral_count = 6;
   using Integrals = Eigen::Matrix<Scalar, integral_count, 1>;
 
   CascadeController() = default;
@@ -93,11 +105,12 @@ class CascadeController {
     }
     outer_equivalent(x, ref.pitch, o);
     Scalar v_outer{}, v_inner{};
-    if (!outer_.step(o.s1, dt, outer_limits(o), v_outer)) return hold(out);
+    if (!outer_.step(o.s1 - xi_, dt, outer_limits(o), v_outer)) return hold(out);
     const Scalar r_c = o.r_command(v_outer);
     const Inner in = inner_equivalent(x, filter_state_, r_c);
     if (!inner_.step(in.s_r, dt, inner_limits(in.u_eq), v_inner)) return hold(out);
     const Scalar w1 = in.u_eq + v_inner;
+    xi_ += dt * xi_rate(o, r_c, in.u_eq, xi_);  // explicit Euler, like z1
     filter_state_ = filter_.step(filter_state_, r_c, dt);
     out.u[input::w1] = w1;
     out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
@@ -109,7 +122,7 @@ class CascadeController {
     return out;
   }
 
-  /// Continuous form at integrals y = [z1, z2, z_r, r_ref, r_ref_dot]; dy/dt into y_dot.
+  /// Continuous form at integrals y = [z1, z2, z_r, r_ref, r_ref_dot, xi]; dy/dt into y_dot.
   ControlSample<Scalar> continuous(const State& x, const GliderReference<Scalar>& ref,
                                    const Integrals& y, Integrals& y_dot,
                                    const KnownDisturbance<Scalar>& d = {}) const noexcept {
@@ -123,7 +136,7 @@ class CascadeController {
     }
     Outer o;
     outer_equivalent(x, ref.pitch, o);
-    const Derivative<Scalar> dv = outer_.evaluate(o.s1, y[0], outer_limits(o));
+    const Derivative<Scalar> dv = outer_.evaluate(o.s1 - y[5], y[0], outer_limits(o));
     const Scalar r_c = o.r_command(dv.v);
     const FilterState<Scalar> fs{y[3], y[4]};
     const Inner in = inner_equivalent(x, fs, r_c);
@@ -134,22 +147,26 @@ class CascadeController {
     out.s1 = o.s1;
     out.s2 = b.s2;
     out.valid = dv.valid && di.valid && b.valid;
-    y_dot << dv.z_dot, b.z_dot, di.z_dot, fs.r_dot, filter_.acceleration(fs, r_c);
+    y_dot << dv.z_dot, b.z_dot, di.z_dot, fs.r_dot, filter_.acceleration(fs, r_c),
+        xi_rate(o, r_c, in.u_eq, y[5]);
     return out;
   }
 
   /// Integrals for the continuous form starting at x: the current z, and the filter at the
-  /// measured mass position, at rest, unless the sampled form already started it.
+  /// measured mass position, at rest, unless the sampled form already started it; the current xi
+  /// (zero after reset).
   Integrals initial_integrals(const State& x) const noexcept {
     Integrals y = integrals();
-    if (!started_) y.template tail<2>() << x[state::r_p1], Scalar(0);
+    if (!started_) y.template segment<2>(3) << x[state::r_p1], Scalar(0);
     return y;
   }
   Integrals integrals() const noexcept {
     Integrals y;
-    y << outer_.z(), buoyancy_.z(), inner_.z(), filter_state_.r, filter_state_.r_dot;
+    y << outer_.z(), buoyancy_.z(), inner_.z(), filter_state_.r, filter_state_.r_dot, xi_;
     return y;
   }
+  /// The command-filter compensation state xi [rad/s]: the outer loop slides on s1 - xi.
+  Scalar compensation() const noexcept { return xi_; }
   /// The current filtered mass-position reference (sampled form) [m].
   FilterState<Scalar> mass_reference() const noexcept { return filter_state_; }
   Scalar mass_command() const noexcept { return last_r_c_; }
@@ -169,6 +186,7 @@ class CascadeController {
     inner_.reset();
     buoyancy_.reset();
     filter_state_ = {};
+    xi_ = Scalar(0);
     started_ = false;
     fault_ = false;
     last_u_.setZero();
@@ -179,7 +197,7 @@ class CascadeController {
   // Outer loop: s1_dot = c1 e1_dot + omega2_dot(r) - theta_d_ddot with omega2_dot(r) linearised
   // in the mass position, omega2_dot ~ f0 + D (r - r_p1), D = d omega2_dot / d r_p1 < 0.
   struct Outer {
-    Scalar s1{}, q{}, D{}, r_p1{};
+    Scalar s1{}, q{}, D{}, g1{}, r_p1{};
     // r_c such that the model's s1_dot equals v.
     Scalar r_command(Scalar v) const noexcept { return r_p1 + (v - q) / D; }
   };
@@ -200,6 +218,15 @@ class CascadeController {
            model_.accelerations(xm, Scalar(0)).omega2_dot) /
           (Scalar(2) * h);
     o.q = model_.accelerations(x, Scalar(0)).omega2_dot + p_.c1 * e1_dot - ref.theta_d_ddot;
+    // omega2_dot = f1 - g1 w1 (GliderModel::pitch_split), without a fourth accelerations().
+    const auto& m = p_.nominal;
+    o.g1 = m.m_p * model_.m1(x) * (m.m_p + model_.m3(x)) * m.r_p3 / model_.determinant(x);
+  }
+
+  // The part of the model's s1_dot that v does not set, minus the decay of xi:
+  // s1_dot = v + D (r_p1 - r_c) - g1 w1, with the inner loop's nominal w1 (u_eq).
+  Scalar xi_rate(const Outer& o, Scalar r_c, Scalar w1_nominal, Scalar xi) const noexcept {
+    return -p_.k_xi * xi + o.D * (o.r_p1 - r_c) - o.g1 * w1_nominal;
   }
 
   // The rail |r_c| <= r_p1_max as limits on v = q + D (r_c - r_p1) (D < 0 flips the order).
@@ -246,6 +273,7 @@ class CascadeController {
   CommandFilter<Scalar> filter_{};
   BuoyancyController<Scalar> buoyancy_{};
   FilterState<Scalar> filter_state_{};
+  Scalar xi_{};
   GliderInput<Scalar> last_u_ = GliderInput<Scalar>::Zero();
   Scalar last_r_c_{};
   bool started_ = false;
