@@ -239,6 +239,7 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
   auto& p = c.params;
   p.c1 = s.positive("c1", 0, true);
   p.c_r = s.positive("c_r", 0, true);
+  p.k_xi = s.positive("k_xi", p.k_xi);
   p.filter.omega_f = s.positive("filter_omega", p.filter.omega_f);
   p.filter.zeta = s.positive("filter_zeta", p.filter.zeta);
   // Command the mass within 90 % of its rail: it overshoots its filtered reference slightly.

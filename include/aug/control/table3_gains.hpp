@@ -80,6 +80,7 @@ CascadeParams<Scalar> designed_cascade(Algorithm kind) noexcept {
   CascadeParams<Scalar> p;
   p.c1 = Scalar(0.8);
   p.c_r = Scalar(10);
+  p.k_xi = Scalar(5);
   p.filter.omega_f = Scalar(4);
   p.filter.rate_max = Scalar(0.05);
   p.outer = gains(Scalar(1), Scalar(0.1));
