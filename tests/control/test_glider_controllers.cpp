@@ -448,9 +448,9 @@ TEST_CASE("Continuous form at the current z equals the explicit update", "[contr
       const ControlSample<double> samp = c.update(x, ref, dt);
       worst = std::max(worst, (cont.u - samp.u).cwiseAbs().maxCoeff());
       worst = std::max(worst, std::abs(cont.s1 - samp.s1));
-      // z1, z2, z_r advance by explicit Euler (the filter is semi-implicit: not compared).
-      worst_y = std::max(
-          worst_y, (c.integrals().head<3>() - (y + dt * y_dot).head<3>()).cwiseAbs().maxCoeff());
+      // z1, z2, z_r and xi advance by explicit Euler (the filter is semi-implicit: not compared).
+      const CascadeController<double>::Integrals d = c.integrals() - (y + dt * y_dot);
+      worst_y = std::max({worst_y, d.head<3>().cwiseAbs().maxCoeff(), std::abs(d[5])});
       x = rk4_step(plant, x, samp.u, dt);
     }
     INFO("cascade: " << worst << ", integrals " << worst_y);
