@@ -80,6 +80,7 @@ struct RunRecord {
   std::string scenario, structure, controller, integrator, mode;
   sim::RunResult result;
   sim::Metrics metrics;
+  bool reference_clipped = false;
 };
 
 /// CLI11 validator accepting exactly the names of E (aug/sim/names.hpp).
@@ -105,19 +106,21 @@ std::string csv_field(const std::string& s) {
 
 std::string metrics_csv(const std::vector<RunRecord>& runs) {
   std::string out =
-      "scenario,structure,controller,integrator,mode,status,t_end,first_exit_time,theta_settling_"
-      "time,"
-      "theta_sse,m_em_settling_time,m_em_sse,s1_band,s2_band,iae_theta,w1_total_variation,"
-      "u_b_total_variation\n";
+      "scenario,structure,controller,integrator,mode,status,reference,t_end,first_exit_time";
+  for (const auto& c : sim::Columns<sim::Metrics>::list)
+    out += std::string(",") + c.name;
+  out += '\n';
   for (const auto& r : runs) {
     out += csv_field(r.scenario) + "," + r.structure + "," + r.controller + "," + r.integrator +
-           "," + r.mode + "," + csv_field(status_text(r.result));
-    const sim::Metrics& m = r.metrics;
-    for (double v : {r.result.t_end, r.result.first_exit_time, m.theta_settling_time, m.theta_sse,
-                     m.m_em_settling_time, m.m_em_sse, m.s1_band, m.s2_band, m.iae_theta,
-                     m.w1_total_variation, m.u_b_total_variation}) {
+           "," + r.mode + "," + csv_field(status_text(r.result)) + "," +
+           (r.reference_clipped ? "clipped" : "given");
+    for (double v : {r.result.t_end, r.result.first_exit_time}) {
       out += ',';
       apps::append_number(out, v);
+    }
+    for (const auto& c : sim::Columns<sim::Metrics>::list) {
+      out += ',';
+      apps::append_number(out, r.metrics.*c.value);
     }
     out += '\n';
   }
@@ -151,6 +154,7 @@ void run_scenario(const sim::Scenario& sc, const fs::path& out_dir, int thin,
     rec.controller = name;
     rec.integrator = sim::name_of(sc.integrator);
     rec.mode = sim::name_of(sc.loop.mode);
+    rec.reference_clipped = sc.reference_clipped;
     const sim::RunOutcome out = sim::run(sc, name, [&](const sim::TraceRow& r) { trace.add(r); });
     rec.result = out.result;
     rec.metrics = out.metrics;

@@ -4,7 +4,10 @@
 // with the file, the key (and its line) and the problem.
 
 #include <toml++/toml.h>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -253,7 +256,7 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
   p.filter.omega_f = s.positive("filter_omega", p.filter.omega_f);
   p.filter.zeta = s.positive("filter_zeta", p.filter.zeta);
   // Command the mass within 90 % of its rail: it overshoots its filtered reference slightly.
-  p.r_p1_max = 0.9 * a.r_p1_max;
+  p.r_p1_max = sim::kCommandRailFraction * a.r_p1_max;
   p.filter.rate_max = a.r_p1_dot_max;
   p.w1_max = a.w1_max;
   p.nominal = nominal;
@@ -269,7 +272,7 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
   return c;
 }
 
-inline sim::GlideSpec read_glide(Section s, const GliderParameters<double>& plant) {
+inline sim::GlideSpec read_glide(Section& s, const GliderParameters<double>& plant) {
   sim::GlideSpec g;
   g.glide_angle = s.number("glide_angle", 0, true) * kDeg;
   g.speed = s.positive("speed", 0.3);
@@ -281,8 +284,77 @@ inline sim::GlideSpec read_glide(Section s, const GliderParameters<double>& plan
       why += "; the shallowest feasible glide angle is " + std::to_string(e.limit / kDeg) + " deg";
     s.fail(std::string(e.field) == "V_d" ? "speed" : "glide_angle", "no steady glide: " + why);
   }
-  s.done();
   return g;
+}
+
+/// [reference] shaping keys: theta_d(t) shaped towards the trim's pitch (on by default).
+inline void read_shaping(Section& s, sim::Scenario& sc) {
+  sc.shape_pitch = s.flag("shaping", sc.shape_pitch);
+  auto& p = sc.shaping;
+  p.omega = s.positive("shaping_omega", p.omega);
+  p.rate_max = s.positive("shaping_rate_max_deg", p.rate_max / kDeg) * kDeg;
+  p.accel_max = s.positive("shaping_accel_max_deg", p.accel_max / kDeg) * kDeg;
+  const Status st = p.validate();
+  if (!st) {
+    const std::string f = st.error().field;
+    s.fail(f == "omega" ? "shaping_omega" : "shaping_" + f + "_deg", to_message(st.error()));
+  }
+}
+
+/// Whether the trim of a glide needs the moving mass or the ballast beyond the actuators.
+inline bool reachable(const GliderParameters<double>& plant, double xi, double V,
+                      const Actuators& a) {
+  const auto t = compute_trim(plant, xi, V);
+  return t && std::abs(t.value().r_p1) <= sim::kCommandRailFraction * a.r_p1_max &&
+         t.value().m_b >= a.m_b_min && t.value().m_b <= a.m_b_max;
+}
+
+/// The reachable glide angles at speed V as text ("[-60.1, -6.3] and [6.3, 60.1] deg"), and the
+/// reachable angle nearest to xi (NaN if none).
+inline std::string reachable_range(const GliderParameters<double>& plant, double xi, double V,
+                                   const Actuators& a, double& nearest) {
+  std::string text;
+  nearest = std::numeric_limits<double>::quiet_NaN();
+  double lo = 0;
+  bool inside = false;
+  const auto close = [&](double hi) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s[%.1f, %.1f]", text.empty() ? "" : " and ", lo / kDeg,
+                  hi / kDeg);
+    text += buf;
+  };
+  const double step = 0.05 * kDeg;
+  for (double x = -89.5 * kDeg; x <= 89.5 * kDeg; x += step) {
+    const bool ok = reachable(plant, x, V, a);
+    if (ok && (!std::isfinite(nearest) || std::abs(x - xi) < std::abs(nearest - xi))) nearest = x;
+    if (ok && !inside) lo = x;
+    if (!ok && inside) close(x - step);
+    inside = ok;
+  }
+  if (inside) close(89.5 * kDeg);
+  return text.empty() ? "none" : text + " deg";
+}
+
+/// Refuses (or, with [reference] clip = true, clips) a glide whose trim is beyond the actuators.
+inline void check_reachable(Section& s, const GliderParameters<double>& plant, sim::GlideSpec& g,
+                            const Actuators& a, bool allow_clip, bool& clipped) {
+  clipped = false;
+  if (reachable(plant, g.glide_angle, g.speed, a)) return;
+  const auto t = compute_trim(plant, g.glide_angle, g.speed).value();
+  double nearest = 0;
+  const std::string range = reachable_range(plant, g.glide_angle, g.speed, a, nearest);
+  if (allow_clip && std::isfinite(nearest)) {
+    g.glide_angle = nearest;
+    clipped = true;
+    return;
+  }
+  char why[256];
+  std::snprintf(why, sizeof why,
+                "beyond the actuators: the trim needs r_p1 = %.4g m (commanded rail +-%.4g m) and "
+                "m_b = %.4g kg (tank %.4g..%.4g kg); reachable glide angles at %.3g m/s: ",
+                t.r_p1, sim::kCommandRailFraction * a.r_p1_max, t.m_b, a.m_b_min, a.m_b_max,
+                g.speed);
+  s.fail("glide_angle", why + range + (allow_clip ? "" : " (or set clip = true)"));
 }
 
 }  // namespace detail
@@ -320,8 +392,12 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     if (!st) p.fail(st.error().field, to_message(st.error()));
     p.done();
   }
-  sc.initial = detail::read_glide(top.section("initial"), sc.plant);
-  sc.reference = detail::read_glide(top.section("reference"), sc.plant);
+  auto initial_keys = top.section("initial");
+  auto reference_keys = top.section("reference");
+  sc.initial = detail::read_glide(initial_keys, sc.plant);
+  sc.reference = detail::read_glide(reference_keys, sc.plant);
+  detail::read_shaping(reference_keys, sc);
+  const bool clip = reference_keys.flag("clip", false);
   {
     auto d = top.section("disturbance");
     loop.disturbance.a1 = d.number("a1", 0);
@@ -361,6 +437,11 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     if (!(act.m_b_min < act.m_b_max)) a.fail("m_b_max", "must exceed m_b_min");
     a.done();
   }
+  bool initial_clipped = false;
+  detail::check_reachable(initial_keys, sc.plant, sc.initial, act, false, initial_clipped);
+  detail::check_reachable(reference_keys, sc.plant, sc.reference, act, clip, sc.reference_clipped);
+  initial_keys.done();
+  reference_keys.done();
   sc.structure = top.choice("structure", sim::Structure::cascade);
   {
     auto c = top.section("cvode");

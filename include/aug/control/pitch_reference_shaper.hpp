@@ -22,8 +22,8 @@ struct PitchReferenceShaperParams {
   // Defaults (docs/cascade.md, measured with the designed cascade, hydrodynamics x0.7..1.3):
   // alpha <= 7.7 deg on -25 -> +25 deg and <= 11.2 deg on +-40 deg reversals.
   Scalar omega = Scalar(1);         ///< bandwidth of the linear part [rad/s]
-  Scalar rate_max = Scalar(0.1);    ///< |theta_d_dot| bound [rad/s] (5.7 deg/s)
-  Scalar accel_max = Scalar(0.05);  ///< |theta_d_ddot| bound [rad/s^2] (2.9 deg/s^2)
+  Scalar rate_max = Scalar(8 * 3.14159265358979323846 / 180);   ///< |theta_d_dot| [rad/s]
+  Scalar accel_max = Scalar(4 * 3.14159265358979323846 / 180);  ///< |theta_d_ddot| [rad/s^2]
 
   Status validate() const noexcept {
     using aug::detail::is_finite;

@@ -30,6 +30,10 @@ struct ControlSample {
   GliderInput<Scalar> u = GliderInput<Scalar>::Zero();  ///< [w1, u_b]
   Scalar s1{}, s2{};  ///< sliding variables of the pitch and buoyancy loops
   Scalar z1{}, z2{};  ///< super-twisting integrals of the pitch and buoyancy loops
+  Scalar s_m{};       ///< the cascade's inner mass-position surface [m/s] (0 in the paper's law)
+  /// An actuator (mass command at the rail, w1, pump rate or tank) has been at its limit longer
+  /// than the structure's saturation_time: it is out of authority. Sticky until reset().
+  bool saturated = false;
   bool valid = true;
 };
 

@@ -17,12 +17,15 @@
 //   Known known(const Input& d) const;                      // what the controller is told of d
 //   EnvelopeCheck check(const State& x) const;              // inside the model's valid region?
 //   Row row(t, x, ref, sample, d) const;                    // one trace row
+// References: a constant Plant::Reference, or a callable ref(t) -> Plant::Reference called once
+//   per control sample in time order (e.g. a reference shaper); held over the sample interval.
 // Loop concept: Sample update(x, ref, dt, known) (Sample has .u); for the continuous mode also
 //   integral_count, Integrals, initial_integrals(x), continuous(x, ref, z, z_dot, known).
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <type_traits>
 
 #include "aug/core/result.hpp"
 #include "aug/sim/rk4.hpp"
@@ -105,16 +108,25 @@ bool envelope_stop(const Plant& plant, const LoopOptions& o, const typename Plan
   }
   return !o.continue_past_envelope || !x.allFinite();
 }
+
+/// The reference of the sample at t: a constant, or the value of a reference generator.
+template <class Reference, class Refs>
+Reference reference_at(Refs& refs, double t) {
+  if constexpr (std::is_invocable_v<Refs&, double>)
+    return refs(t);
+  else
+    return refs;
+}
 }  // namespace detail
 
 /// Runs the closed loop from x0. `loop` is already created and reset; `advance` is the
 /// sampled-mode plant integrator; `record(const Plant::Row&)` receives each sample.
-template <class Plant, class Loop, class Advance, class Record>
-RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0,
-                   const typename Plant::Reference& ref, const LoopOptions& o, Advance&& advance,
-                   Record&& record) {
+template <class Plant, class Loop, class Refs, class Advance, class Record>
+RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0, Refs&& refs,
+                   const LoopOptions& o, Advance&& advance, Record&& record) {
   using State = typename Plant::State;
   using Input = typename Plant::Input;
+  using Reference = typename Plant::Reference;
   RunResult res;
   const double Ts = o.sample_time;
   // Samples 0..n with n Ts <= duration (never past it; 1e-9 absorbs the rounding of 60 / 0.001).
@@ -126,6 +138,7 @@ RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0,
       const double t = double(k) * Ts;
       plant.apply_events(t);
       const bool stop = detail::envelope_stop(plant, o, x, t, res);
+      const Reference ref = detail::reference_at<Reference>(refs, t);
       const Input d = plant.disturbance(t, x);
       const auto cs = loop.update(x, ref, Ts, plant.known(d));
       record(plant.row(t, x, ref, cs, d));
@@ -153,6 +166,7 @@ RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0,
   using Integrals = typename Loop::Integrals;
   Augmented y;
   y << x0, loop.initial_integrals(x0);
+  Reference ref = detail::reference_at<Reference>(refs, 0.0);
   auto evaluate = [&](const Augmented& ya, double ts, Integrals& z_dot, Input& d) {
     const State xs = ya.template head<nx>();
     const Integrals z = ya.template tail<nz>();
@@ -172,6 +186,7 @@ RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0,
     plant.apply_events(t);
     const State x = y.template head<nx>();
     const bool stop = detail::envelope_stop(plant, o, x, t, res);
+    if (k > 0) ref = detail::reference_at<Reference>(refs, t);
     Integrals z_dot;
     Input d;
     const auto cs = evaluate(y, t, z_dot, d);

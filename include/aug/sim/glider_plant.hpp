@@ -96,6 +96,7 @@ class GliderPlant {
     r.xi = GliderModel<double>::xi(x);
     r.V = GliderModel<double>::speed(x);
     r.theta_ref = ref.pitch.theta_d;
+    r.theta_target = ref.pitch.theta_d;  // a shaped run's recorder sets the trim's pitch
     State xr = x;
     xr[state::m_b] = ref.buoyancy.m_b_d;
     r.m_em_ref = model_.m_em(xr);
@@ -107,6 +108,8 @@ class GliderPlant {
     r.s2 = cs.s2;
     r.z1 = cs.z1;
     r.z2 = cs.z2;
+    r.s_m = cs.s_m;
+    r.saturated = cs.saturated ? 1.0 : 0.0;
     return r;
   }
 
@@ -118,12 +121,12 @@ class GliderPlant {
 };
 
 /// The glider closed loop from plant parameters and options (builds the GliderPlant).
-template <class Loop, class Advance, class Record>
+template <class Loop, class Refs, class Advance, class Record>
 RunResult simulate(const GliderParameters<double>& plant_params, Loop& loop,
-                   const GliderState<double>& x0, const control::GliderReference<double>& ref,
-                   const ClosedLoopOptions& o, Advance&& advance, Record&& record) {
+                   const GliderState<double>& x0, Refs&& refs, const ClosedLoopOptions& o,
+                   Advance&& advance, Record&& record) {
   GliderPlant plant(plant_params, o);
-  return simulate(plant, loop, x0, ref, static_cast<const LoopOptions&>(o),
+  return simulate(plant, loop, x0, std::forward<Refs>(refs), static_cast<const LoopOptions&>(o),
                   std::forward<Advance>(advance), std::forward<Record>(record));
 }
 

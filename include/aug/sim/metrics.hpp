@@ -1,9 +1,11 @@
 #pragma once
 // Performance numbers of one glider run (docs/metrics.md defines them), computed online from the
 // trace rows as they are produced: nothing but a window of the last `tail_window` seconds is
-// kept, so memory does not grow with the run's duration.
+// kept, so memory does not grow with the run's duration. `Columns<Metrics>::list` declares the
+// numeric columns of metrics.csv once.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -15,43 +17,56 @@ namespace aug::sim {
 
 struct Metrics {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  double theta_settling_time = nan;  ///< [s] entry into the 2 % band of the pitch step for good
-  double theta_sse = nan;            ///< [rad] mean |theta - theta_ref| over the last 10 s
+  double theta_settling_time = nan;  ///< [s] entry into the pitch band for good
+  double theta_sse = nan;            ///< [rad] mean |theta - theta_target| over the last 10 s
   double m_em_settling_time = nan;   ///< [s] same for the net buoyancy
   double m_em_sse = nan;             ///< [kg]
   double s1_band = nan;              ///< [rad/s] max |s1| after the pitch has settled
-  double s2_band = nan;              ///< [kg] max |s2| after the pitch has settled
-  double iae_theta = 0;              ///< [rad s] integral of |theta - theta_ref|
+  double s_m_band = nan;             ///< [m/s] max |inner mass surface| after the pitch settled
+  double s2_band = nan;              ///< [kg] max |s2| after the net buoyancy has settled
+  double iae_theta = 0;              ///< [rad s] integral of |theta - theta_target|
   double w1_total_variation = 0;     ///< [m/s^2] sum |w1_k - w1_(k-1)|: the chattering measure
   double u_b_total_variation = 0;    ///< [kg/s]
+  double mass_travel_rate = nan;     ///< [m/min] moving-mass travel per minute after settling
+  double ballast_pumped_rate = nan;  ///< [kg/min] ballast moved per minute after settling
+  double alpha_peak = 0;             ///< [rad] max |alpha| over the run
+  double saturated_time = nan;       ///< [s] first time an actuator sat at a limit too long
+};
+
+/// The settling bands: 2 % of the step, but never narrower than these [rad, kg].
+struct SettlingTolerance {
+  double theta = 0.1 * 3.14159265358979323846 / 180.0;  ///< 0.1 deg
+  double m_em = 1e-3;                                   ///< 1 g
 };
 
 namespace detail {
-/// Entry into a band for good: the last time |e| entered a band of 2 % of the first |e|.
+/// Entry into a band for good: the last time |e| entered max(2 % of the first |e|, floor).
 class SettlingTracker {
  public:
-  /// Returns true when this row is inside the band.
-  bool add(double t, double abs_error) {
+  explicit SettlingTracker(double floor = 0) : floor_(floor) {}
+  void add(double t, double abs_error) {
     if (first_) {
-      band_ = 0.02 * abs_error;
+      band_ = std::max(0.02 * abs_error, floor_);
       first_ = false;
     }
     const bool in = abs_error <= band_;
-    if (in && !inside_) {
-      t_entry_ = t;
-      entered_ = true;
-    }
+    entered_ = in && !inside_;
+    if (entered_) t_entry_ = t;
     inside_ = in;
-    return in;
   }
   bool inside() const noexcept { return inside_; }
   bool just_entered() const noexcept { return entered_; }
-  void clear_entered() noexcept { entered_ = false; }
   double time() const noexcept { return inside_ ? t_entry_ : Metrics::nan; }
 
  private:
+  double floor_ = 0, band_ = 0, t_entry_ = Metrics::nan;
   bool first_ = true, inside_ = false, entered_ = false;
-  double band_ = 0, t_entry_ = Metrics::nan;
+};
+
+/// Max |s| and travel sum |dy| since a loop last entered its band.
+struct SinceSettled {
+  double band = 0, band2 = 0, travel = 0, t0 = 0;
+  void restart(double t) { *this = {0, 0, 0, t}; }
 };
 }  // namespace detail
 
@@ -61,54 +76,68 @@ class MetricsAccumulator {
   static constexpr double tail_window = 10.0;  ///< [s] of the steady-state errors
 
   /// `window_rows`: the most rows the last tail_window seconds can hold (the buffer's size).
-  explicit MetricsAccumulator(std::size_t window_rows) : tail_(window_rows > 0 ? window_rows : 1) {}
+  explicit MetricsAccumulator(std::size_t window_rows, SettlingTolerance tol = {})
+      : theta_(tol.theta), m_em_(tol.m_em), tail_(window_rows > 0 ? window_rows : 1) {}
 
   /// For rows every `sample_time` seconds.
-  static MetricsAccumulator for_sample_time(double sample_time) {
-    return MetricsAccumulator(std::size_t(std::min(1e9, std::ceil(tail_window / sample_time))) + 2);
+  static MetricsAccumulator for_sample_time(double sample_time, SettlingTolerance tol = {}) {
+    return MetricsAccumulator(
+        std::size_t(std::min(1e9, std::ceil(tail_window / sample_time))) + 2, tol);
   }
 
   void add(const TraceRow& r) {
-    const double e_theta = std::abs(r.x[state::theta] - r.theta_ref);
+    const double e_theta = std::abs(r.x[state::theta] - r.theta_target);
     const double e_m_em = std::abs(r.m_em - r.m_em_ref);
     theta_.add(r.t, e_theta);
     m_em_.add(r.t, e_m_em);
-    // Bands: max |s| since the pitch last entered its band (the settling time, if it stays).
-    if (theta_.just_entered()) {
-      s1_band_ = 0;
-      s2_band_ = 0;
-      theta_.clear_entered();
+    if (theta_.just_entered()) pitch_.restart(r.t);
+    if (m_em_.just_entered()) buoyancy_.restart(r.t);
+    if (rows_ > 0) {
+      m_.iae_theta += 0.5 * (e_theta_prev_ + e_theta) * (r.t - prev_.t);
+      m_.w1_total_variation += std::abs(r.w1 - prev_.w1);
+      m_.u_b_total_variation += std::abs(r.u_b - prev_.u_b);
+      if (theta_.inside() && !theta_.just_entered())
+        pitch_.travel += std::abs(r.x[state::r_p1] - prev_.x[state::r_p1]);
+      if (m_em_.inside() && !m_em_.just_entered())
+        buoyancy_.travel += std::abs(r.x[state::m_b] - prev_.x[state::m_b]);
     }
     if (theta_.inside()) {
-      s1_band_ = std::max(s1_band_, std::abs(r.s1));
-      s2_band_ = std::max(s2_band_, std::abs(r.s2));
+      pitch_.band = std::max(pitch_.band, std::abs(r.s1));
+      pitch_.band2 = std::max(pitch_.band2, std::abs(r.s_m));
     }
-    if (rows_ > 0) {
-      m_.iae_theta += 0.5 * (e_theta_prev_ + e_theta) * (r.t - t_prev_);
-      m_.w1_total_variation += std::abs(r.w1 - w1_prev_);
-      m_.u_b_total_variation += std::abs(r.u_b - u_b_prev_);
-    }
+    if (m_em_.inside()) buoyancy_.band = std::max(buoyancy_.band, std::abs(r.s2));
+    m_.alpha_peak = std::max(m_.alpha_peak, std::abs(r.alpha));
+    if (r.saturated != 0 && !std::isfinite(m_.saturated_time)) m_.saturated_time = r.t;
     e_theta_prev_ = e_theta;
-    t_prev_ = r.t;
-    w1_prev_ = r.w1;
-    u_b_prev_ = r.u_b;
+    prev_ = r;
     tail_[head_] = {r.t, e_theta, e_m_em};
     head_ = (head_ + 1) % tail_.size();
     if (stored_ < tail_.size()) ++stored_;
     ++rows_;
   }
 
-  Metrics result() const {
+  /// The metrics so far. `completed`: the run reached its duration; settling (and what is
+  /// measured after it) is reported only then.
+  Metrics result(bool completed = true) const {
     Metrics m = m_;
     if (rows_ == 0) return Metrics{};
-    m.theta_settling_time = theta_.time();
-    m.m_em_settling_time = m_em_.time();
+    const double t_end = prev_.t;
+    if (completed) {
+      m.theta_settling_time = theta_.time();
+      m.m_em_settling_time = m_em_.time();
+    }
     if (std::isfinite(m.theta_settling_time)) {
-      m.s1_band = s1_band_;
-      m.s2_band = s2_band_;
+      m.s1_band = pitch_.band;
+      m.s_m_band = pitch_.band2;
+      if (t_end > pitch_.t0) m.mass_travel_rate = pitch_.travel / (t_end - pitch_.t0) * 60.0;
+    }
+    if (std::isfinite(m.m_em_settling_time)) {
+      m.s2_band = buoyancy_.band;
+      if (t_end > buoyancy_.t0)
+        m.ballast_pumped_rate = buoyancy_.travel / (t_end - buoyancy_.t0) * 60.0;
     }
     // Mean |error| over the rows of the last tail_window seconds, oldest first.
-    const double t0 = t_prev_ - tail_window;
+    const double t0 = t_end - tail_window;
     double sum_theta = 0, sum_m_em = 0;
     long n = 0;
     const std::size_t cap = tail_.size();
@@ -129,21 +158,57 @@ class MetricsAccumulator {
     double t, theta, m_em;
   };
   Metrics m_{};
-  detail::SettlingTracker theta_{}, m_em_{};
-  double s1_band_ = 0, s2_band_ = 0;
-  double e_theta_prev_ = 0, t_prev_ = 0, w1_prev_ = 0, u_b_prev_ = 0;
+  detail::SettlingTracker theta_, m_em_;
+  detail::SinceSettled pitch_{}, buoyancy_{};
+  double e_theta_prev_ = 0;
+  TraceRow prev_{};
   std::vector<Tail> tail_;
   std::size_t head_ = 0, stored_ = 0;
   long rows_ = 0;
 };
 
-/// Metrics of a stored trace (rows in time order).
-inline Metrics compute_metrics(const std::vector<TraceRow>& tr) {
+/// Metrics of a stored trace (rows in time order) of a completed run.
+inline Metrics compute_metrics(const std::vector<TraceRow>& tr, SettlingTolerance tol = {}) {
   if (tr.empty()) return Metrics{};
-  MetricsAccumulator acc(tr.size());
+  MetricsAccumulator acc(tr.size(), tol);
   for (const auto& r : tr)
     acc.add(r);
   return acc.result();
 }
+
+/// One numeric column of metrics.csv.
+struct MetricColumn {
+  const char* name;
+  const char* unit;
+  const char* meaning;
+  double Metrics::*value;
+};
+
+template <>
+struct Columns<Metrics> {
+  static constexpr std::array<MetricColumn, 14> list{{
+      {"theta_settling_time", "s", "entry into the pitch band for good (completed runs)",
+       &Metrics::theta_settling_time},
+      {"theta_sse", "rad", "mean |theta - theta_target| over the last 10 s", &Metrics::theta_sse},
+      {"m_em_settling_time", "s", "entry into the net-buoyancy band for good (completed runs)",
+       &Metrics::m_em_settling_time},
+      {"m_em_sse", "kg", "mean |m_em - m_em_ref| over the last 10 s", &Metrics::m_em_sse},
+      {"s1_band", "rad/s", "max |s1| after the pitch has settled", &Metrics::s1_band},
+      {"s_m_band", "m/s", "max |inner mass surface| after the pitch has settled (cascade)",
+       &Metrics::s_m_band},
+      {"s2_band", "kg", "max |s2| after the net buoyancy has settled", &Metrics::s2_band},
+      {"iae_theta", "rad s", "integral of |theta - theta_target|", &Metrics::iae_theta},
+      {"w1_total_variation", "m/s^2", "sum of |w1_k - w1_(k-1)|: chattering",
+       &Metrics::w1_total_variation},
+      {"u_b_total_variation", "kg/s", "sum of |u_b_k - u_b_(k-1)|", &Metrics::u_b_total_variation},
+      {"mass_travel_rate", "m/min", "moving-mass travel per minute after the pitch settled",
+       &Metrics::mass_travel_rate},
+      {"ballast_pumped_rate", "kg/min", "ballast moved per minute after the net buoyancy settled",
+       &Metrics::ballast_pumped_rate},
+      {"alpha_peak", "rad", "max |alpha| over the run", &Metrics::alpha_peak},
+      {"saturated_time", "s", "first time an actuator sat at its limit longer than allowed",
+       &Metrics::saturated_time},
+  }};
+};
 
 }  // namespace aug::sim

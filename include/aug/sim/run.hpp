@@ -7,6 +7,7 @@
 #include <string>
 
 #include "aug/core/error_message.hpp"
+#include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/cvode_plant_integrator.hpp"
 #include "aug/sim/glider_plant.hpp"
@@ -46,24 +47,50 @@ const Spec& find_spec(const std::vector<Spec>& specs, const std::string& name) {
   throw std::invalid_argument("no controller '" + name + "'");
 }
 
-template <class Loop, class Record>
-RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, Record& record) {
-  const Manoeuvre m = manoeuvre(sc);
+template <class Loop, class Refs, class Record>
+RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const Manoeuvre& m,
+               Refs& refs, Record& record) {
   MetricsAccumulator metrics = MetricsAccumulator::for_sample_time(o.sample_time);
-  auto rec = [&](const TraceRow& r) {
+  const double theta_target = m.ref.pitch.theta_d;
+  auto rec = [&](TraceRow r) {
+    r.theta_target = theta_target;
     metrics.add(r);
-    record(r);
+    record(static_cast<const TraceRow&>(r));
   };
   RunOutcome out;
   if (sc.integrator == Integrator::cvode) {
     CvodePlantIntegrator<> cvode(sc.cvode);
     if (const Status st = cvode.status(); !st) throw std::runtime_error(to_message(st.error()));
-    out.result = simulate(sc.plant, loop, m.x0, m.ref, o, cvode, rec);
+    out.result = simulate(sc.plant, loop, m.x0, refs, o, cvode, rec);
   } else {
-    out.result = simulate(sc.plant, loop, m.x0, m.ref, o, Rk4PlantIntegrator{o.rk4_substeps}, rec);
+    out.result = simulate(sc.plant, loop, m.x0, refs, o, Rk4PlantIntegrator{o.rk4_substeps}, rec);
   }
-  out.metrics = metrics.result();
+  out.metrics = metrics.result(out.result.status == RunStatus::ok);
   return out;
+}
+
+/// The references of a run: the reference trim from t = 0, its pitch shaped from the initial
+/// trim's (aug/control/pitch_reference_shaper.hpp) unless the scenario asks for the step.
+template <class Loop, class Record>
+RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o,
+                      Record& record) {
+  const Manoeuvre m = manoeuvre(sc);
+  if (!sc.shape_pitch) {
+    const control::GliderReference<double> step = m.ref;
+    return fly(sc, loop, o, m, step, record);
+  }
+  const auto created = control::PitchReferenceShaper<double>::create(sc.shaping);
+  if (!created) throw std::invalid_argument("reference: " + to_message(created.error()));
+  control::PitchReferenceShaper<double> shaper = created.value();
+  shaper.reset(m.x0[state::theta]);
+  const double Ts = o.sample_time;
+  auto refs = [&](double) {
+    control::GliderReference<double> r = m.ref;
+    r.pitch = shaper.reference();  // this sample's; then advance to the next sample
+    (void)shaper.step(m.ref.pitch.theta_d, Ts);
+    return r;
+  };
+  return fly(sc, loop, o, m, refs, record);
 }
 }  // namespace detail
 
@@ -79,13 +106,13 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
     const auto created = control::SingleLoopController<double>::create(spec.params);
     if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
     auto loop = created.value();
-    return detail::fly(sc, loop, o, record);
+    return detail::fly_shaped(sc, loop, o, record);
   }
   const CascadeSpec& spec = detail::find_spec(sc.cascades, name);
   const auto created = control::CascadeController<double>::create(spec.params);
   if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
   auto loop = created.value();
-  return detail::fly(sc, loop, o, record);
+  return detail::fly_shaped(sc, loop, o, record);
 }
 
 }  // namespace aug::sim

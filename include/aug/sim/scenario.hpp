@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/cvode_options.hpp"
@@ -20,6 +21,10 @@ struct GlideSpec {
   double glide_angle = 0;  ///< xi [rad]
   double speed = 0.3;      ///< V [m/s]
 };
+
+/// The cascade commands the moving mass within this fraction of its rail (it overshoots its
+/// filtered reference slightly); a reference trim beyond it is out of reach.
+constexpr double kCommandRailFraction = 0.9;
 
 /// Which pitch structure flies: the paper's single loop or the cascade (docs/cascade.md).
 enum class Structure { cascade, paper };
@@ -41,6 +46,10 @@ struct Scenario {
   std::string description;
   GlideSpec initial{};               ///< the run starts in this trim
   GlideSpec reference{};             ///< references (theta_d, m_b_d) of this trim from t = 0
+  bool reference_clipped = false;    ///< the asked-for trim was beyond reach: the nearest is flown
+  /// theta_d(t) shaped from the initial to the reference pitch (else a step at t = 0).
+  bool shape_pitch = true;
+  control::PitchReferenceShaperParams<double> shaping{};
   GliderParameters<double> plant{};  ///< the simulated glider (controllers keep their own copy)
   ClosedLoopOptions loop{};
   Integrator integrator = Integrator::rk4;

@@ -14,10 +14,13 @@ struct TraceRow {
   GliderState<double> x = GliderState<double>::Zero();  ///< theta .. z
   double m_em = 0, alpha = 0, xi = 0, V = 0;            ///< derived outputs [kg, rad, rad, m/s]
   double theta_ref = 0, m_em_ref = 0;                   ///< references [rad, kg]
+  double theta_target = 0;  ///< the pitch of the reference trim, where theta_ref is shaped to [rad]
   double w1 = 0, u_b = 0;         ///< controller commands, held until the next row [m/s^2, kg/s]
   double delta1 = 0, delta2 = 0;  ///< disturbances added to w1, u_b at t [m/s^2, kg/s]
   double s1 = 0, s2 = 0;          ///< sliding variables [rad/s, kg]
   double z1 = 0, z2 = 0;          ///< super-twisting integrals of the pitch and buoyancy loops
+  double s_m = 0;                 ///< inner mass-position surface of the cascade [m/s]
+  double saturated = 0;           ///< 1 once an actuator sat at its limit too long, else 0
 };
 
 /// One column of a trace: what the CSV header, the docs and the plot tool show, and its value.
@@ -36,7 +39,7 @@ struct Columns;
 template <>
 struct Columns<TraceRow> {
   using R = TraceRow;
-  static constexpr std::array<Column<R>, 24> list{{
+  static constexpr std::array<Column<R>, 27> list{{
       {"t", "s", "time", [](const R& r) { return r.t; }},
       {"theta", "rad", "pitch angle", [](const R& r) { return r.x[state::theta]; }},
       {"omega2", "rad/s", "pitch rate", [](const R& r) { return r.x[state::omega2]; }},
@@ -51,8 +54,11 @@ struct Columns<TraceRow> {
       {"alpha", "rad", "angle of attack", [](const R& r) { return r.alpha; }},
       {"xi", "rad", "glide angle", [](const R& r) { return r.xi; }},
       {"V", "m/s", "speed", [](const R& r) { return r.V; }},
-      {"theta_ref", "rad", "pitch reference theta_d", [](const R& r) { return r.theta_ref; }},
+      {"theta_ref", "rad", "pitch reference theta_d the controller tracks",
+       [](const R& r) { return r.theta_ref; }},
       {"m_em_ref", "kg", "net-buoyancy reference", [](const R& r) { return r.m_em_ref; }},
+      {"theta_target", "rad", "pitch of the reference trim (theta_ref is shaped towards it)",
+       [](const R& r) { return r.theta_target; }},
       {"w1", "m/s^2", "moving-mass acceleration command, held until the next row",
        [](const R& r) { return r.w1; }},
       {"u_b", "kg/s", "ballast-rate command, held until the next row",
@@ -67,6 +73,10 @@ struct Columns<TraceRow> {
        [](const R& r) { return r.z1; }},
       {"z2", "kg/s", "buoyancy super-twisting integral used for this row's output",
        [](const R& r) { return r.z2; }},
+      {"s_m", "m/s", "inner mass-position surface of the cascade (0 for the paper's law)",
+       [](const R& r) { return r.s_m; }},
+      {"saturated", "1", "1 once an actuator has sat at its limit longer than saturation_time",
+       [](const R& r) { return r.saturated; }},
   }};
 };
 
