@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/closed_loop.hpp"
 

@@ -12,8 +12,9 @@
 #include <type_traits>
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 #include "aug/model/parameters.hpp"
 #include "aug/model/trim.hpp"
 
@@ -258,7 +259,7 @@ void aug_table3_single_loop(aug_scenario scenario, aug_algorithm algorithm,
   p.input_gain = AUG_INPUT_GAIN_UNNORMALISED;
   p.c1 = t.c1;
   if (p.algorithm == AUG_ALGORITHM_STW) {
-    // The library's rule (table3_gains.hpp, stw_gains): k1 = gamma_i1, k2 = gamma_i2 / 2.
+    // The library's rule (paper_gains.hpp, stw_gains): k1 = gamma_i1, k2 = gamma_i2 / 2.
     const auto pitch = aug::control::stw_gains(t.gamma11, t.gamma12).stw;
     const auto buoy = aug::control::stw_gains(t.gamma21, t.gamma22).stw;
     p.pitch = loop(pitch.k1, pitch.k2, F(0));
@@ -279,7 +280,7 @@ void aug_cascade_defaults(aug_algorithm algorithm, aug_cascade_params* out) {
   if (!out) return;
   aug_cascade_params p{};
   p.algorithm = raw(algorithm) == AUG_ALGORITHM_STW ? AUG_ALGORITHM_STW : AUG_ALGORITHM_GENERALIZED;
-  // The C++ preset (table3_gains.hpp, designed_cascade), field by field.
+  // The C++ preset (cascade_presets.hpp, designed_cascade), field by field.
   const auto d = aug::control::designed_cascade<float>(p.algorithm == AUG_ALGORITHM_STW
                                                            ? aug::control::Algorithm::stw
                                                            : aug::control::Algorithm::generalized);

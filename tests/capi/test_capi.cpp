@@ -10,8 +10,8 @@
 
 #include "aug/aug_c.h"
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/rk4.hpp"
@@ -62,7 +62,7 @@ CascadeController<F>::Params cpp_cascade(Algorithm kind) {
   return p;
 }
 
-/// Table 3 with the library's rules (table3_gains.hpp).
+/// Table 3 with the library's rules (paper_gains.hpp).
 SingleLoopController<F>::Params cpp_single_loop(aug::control::PaperScenario s, Algorithm kind) {
   const auto t = aug::control::table3<F>(s);
   SingleLoopController<F>::Params p;

@@ -9,8 +9,9 @@
 #include <string>
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/trim.hpp"
 

@@ -14,8 +14,9 @@
 #include "../support/allocation_counter.hpp"
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 #include "aug/model/trim.hpp"
 
 namespace {

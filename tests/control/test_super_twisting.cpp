@@ -1,5 +1,5 @@
 // Classic super-twisting: validation, finite-time convergence, the O(h^2) sampled accuracy of
-// explicit Euler, and the implicit closed form of sliding-mode-control.md.
+// explicit Euler, and the implicit closed form of docs/control.md.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -148,7 +148,7 @@ TEST_CASE("STW, implicit step equals the closed form of Brogliato, Polyakov & Ef
   const double k1 = 1.7;
   const double k2 = 0.9;
   const double h = 0.05;
-  // Reference transcription of sliding-mode-control.md, "Discretisation and simulation".
+  // Reference transcription of docs/control.md, "Discretisation and simulation".
   auto reference = [&](double s, double z, double& v, double& z_next) {
     const double q = s + h * z;
     if (std::abs(q) <= h * h * k2) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "aug/control/table3_gains.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/cvode_plant_integrator.hpp"
 

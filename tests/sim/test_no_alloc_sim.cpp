@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "aug/control/cascade_controller.hpp"
-#include "aug/control/table3_gains.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/closed_loop.hpp"
 #include "aug/sim/cvode_plant_integrator.hpp"

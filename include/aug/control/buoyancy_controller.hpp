@@ -4,16 +4,10 @@
 
 #include <limits>
 
+#include "aug/control/references.hpp"
 #include "aug/control/sliding_channel.hpp"
 
 namespace aug::control {
-
-/// m_b_d and its rate [kg, kg/s].
-template <class Scalar>
-struct BuoyancyReference {
-  Scalar m_b_d{};
-  Scalar m_b_d_dot{};
-};
 
 template <class Scalar>
 struct BuoyancyControllerParams {

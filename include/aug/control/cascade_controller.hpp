@@ -14,8 +14,8 @@
 
 #include "aug/control/buoyancy_controller.hpp"
 #include "aug/control/command_filter.hpp"
+#include "aug/control/control_sample.hpp"
 #include "aug/control/pitch_controller.hpp"
-#include "aug/control/single_loop_controller.hpp"
 
 namespace aug::control {
 

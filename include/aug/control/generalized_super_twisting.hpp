@@ -32,7 +32,7 @@ struct GeneralizedSuperTwistingParams {
   detail::GeneralizedGains<Scalar> gains() const noexcept { return {k1, k2, k3}; }
 
   /// The classic STW with the linear terms removed: k1, k2/2 (phi2 carries sign(s)/2).
-  /// This is the fair STW baseline for a VGSTW gain set (sliding-mode-control.md).
+  /// This is the fair STW baseline for a VGSTW gain set (docs/control.md).
   SuperTwistingParams<Scalar> classic_equivalent() const noexcept {
     SuperTwistingParams<Scalar> p;
     p.k1 = k1;

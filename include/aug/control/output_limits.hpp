@@ -1,5 +1,5 @@
 #pragma once
-// Output limits and anti-windup for the super-twisting algorithms (sliding-mode-control.md,
+// Output limits and anti-windup for the super-twisting algorithms (docs/control.md,
 // "Actuator saturation"): the output v is clamped to [v_min, v_max], the integral z is not
 // advanced in the direction that drives v further into the limit (conditional integration), and
 // |z| <= z_max. Infinite limits (the default) mean "no limit".

@@ -7,18 +7,11 @@
 
 #include <limits>
 
+#include "aug/control/references.hpp"
 #include "aug/control/sliding_channel.hpp"
 #include "aug/model/glider.hpp"
 
 namespace aug::control {
-
-/// theta_d and its first two derivatives [rad, rad/s, rad/s^2].
-template <class Scalar>
-struct PitchReference {
-  Scalar theta_d{};
-  Scalar theta_d_dot{};
-  Scalar theta_d_ddot{};
-};
 
 /// How the super-twisting output enters w1.
 enum class InputGain {

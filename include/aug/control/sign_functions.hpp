@@ -1,5 +1,5 @@
 #pragma once
-// The nonlinear injection terms of the super-twisting family (sliding-mode-control.md,
+// The nonlinear injection terms of the super-twisting family (docs/control.md,
 // "The algorithms"; paper Eqs. 41-42 and 47-48):
 //   sign(s)          with sign(0) = 0,
 //   phi1(s) = |s|^(1/2) sign(s) + k3 s,

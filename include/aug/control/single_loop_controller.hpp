@@ -6,32 +6,10 @@
 #include <Eigen/Core>
 
 #include "aug/control/buoyancy_controller.hpp"
+#include "aug/control/control_sample.hpp"
 #include "aug/control/pitch_controller.hpp"
 
 namespace aug::control {
-
-/// References of both channels.
-template <class Scalar>
-struct GliderReference {
-  PitchReference<Scalar> pitch{};
-  BuoyancyReference<Scalar> buoyancy{};
-};
-
-/// The disturbances a "known disturbance" controller is told about (paper's variant only).
-template <class Scalar>
-struct KnownDisturbance {
-  Scalar delta1{};
-  Scalar delta2{};
-};
-
-/// One evaluation of a two-channel structure: the commands and what a trace shows.
-template <class Scalar>
-struct ControlSample {
-  GliderInput<Scalar> u = GliderInput<Scalar>::Zero();  ///< [w1, u_b]
-  Scalar s1{}, s2{};  ///< sliding variables of the pitch and buoyancy loops
-  Scalar z1{}, z2{};  ///< super-twisting integrals of the pitch and buoyancy loops
-  bool valid = true;
-};
 
 template <class Scalar>
 struct SingleLoopParams {

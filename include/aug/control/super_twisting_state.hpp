@@ -1,7 +1,7 @@
 #pragma once
 // What the three super-twisting controllers share: the integral state z, the last output, the
 // fault flag, the output limits, and the two discretisations. Written once, in the generalised
-// form (sliding-mode-control.md, "The algorithms"):
+// form (docs/control.md, "The algorithms"):
 //   v = -k1 phi1(s) + z,   z_dot = -k2 phi2(s),   s_dot = v + perturbation.
 // The classic STW is k3 = 0 with the sign gain doubled, because phi2(s) = sign(s)/2 there.
 
@@ -13,7 +13,7 @@
 
 namespace aug::control {
 
-/// How update(s, dt) advances z (sliding-mode-control.md, "Discretisation and simulation").
+/// How update(s, dt) advances z (docs/control.md, "Discretisation and simulation").
 enum class Discretisation {
   /// v_k = -k1 phi1(s_k) + z_k, z_{k+1} = z_k - h k2 phi2(s_k). Sampled accuracy |s| = O(h^2),
   /// but chattering grows with the gains and h.

@@ -7,8 +7,9 @@
 #include <cstdint>
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 
 using namespace aug;
 using namespace aug::control;

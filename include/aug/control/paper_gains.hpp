@@ -1,8 +1,7 @@
 #pragma once
-// The paper's Table 3 gains and the STW gain rule (sliding-mode-control.md, docs/control.md),
-// and the designed cascade gains (docs/cascade.md): parameter presets of both structures.
+// The paper's gains: Table 3 of Mat-Noh et al. (2021), the VGSTW and STW gain rules
+// (docs/control.md), and the paper's single-loop structure with those gains.
 
-#include "aug/control/cascade_controller.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/control/super_twisting_algorithm.hpp"
 
@@ -65,31 +64,6 @@ SingleLoopParams<Scalar> table3_single_loop(PaperScenario s, Algorithm kind) noe
       vgstw ? vgstw_gains(g.gamma11, g.gamma12, g.gamma13) : stw_gains(g.gamma11, g.gamma12);
   p.buoyancy.algorithm =
       vgstw ? vgstw_gains(g.gamma21, g.gamma22, g.gamma23) : stw_gains(g.gamma21, g.gamma22);
-  return p;
-}
-
-/// The cascade as designed in docs/cascade.md (= data/scenarios/nominal.toml [cascade.*] and
-/// [actuators], the mass commanded within 90 % of its 0.1 m rail). VGSTW gains; the STW
-/// baseline drops the linear terms (k3 = 0, k2 / 2).
-template <class Scalar>
-CascadeParams<Scalar> designed_cascade(Algorithm kind) noexcept {
-  const bool vgstw = kind != Algorithm::stw;
-  const auto gains = [vgstw](Scalar k1, Scalar k2) {
-    return vgstw ? vgstw_gains(k1, k2, Scalar(1)) : stw_gains(k1, k2);
-  };
-  CascadeParams<Scalar> p;
-  p.c1 = Scalar(0.8);
-  p.c_r = Scalar(10);
-  p.filter.omega_f = Scalar(4);
-  p.filter.rate_max = Scalar(0.05);
-  p.outer = gains(Scalar(1), Scalar(0.1));
-  p.inner = gains(Scalar(4), Scalar(16));
-  p.buoyancy.algorithm = gains(Scalar(0.85), Scalar(0.7));
-  p.r_p1_max = Scalar(0.09);
-  p.w1_max = Scalar(4);
-  p.buoyancy.u_b_max = Scalar(0.025);
-  p.buoyancy.m_b_min = Scalar(0);
-  p.buoyancy.m_b_max = Scalar(2);
   return p;
 }
 
