@@ -70,18 +70,18 @@ void controller_update(benchmark::State& st, const Params& params) {
   }
   Loop loop = created.value();
   std::size_t i = 0;
-  long invalid = 0;
+  long held = 0;
   for (auto _ : st) {
     const auto cs = loop.update(xs[i], m.ref, S(1e-3));
     benchmark::DoNotOptimize(cs);
-    invalid += cs.valid ? 0 : 1;
+    held += cs.held ? 1 : 0;
     if (++i == xs.size()) {
       i = 0;
       loop.reset();
     }
   }
   st.SetItemsProcessed(st.iterations());
-  st.counters["invalid"] = double(invalid);
+  st.counters["held"] = double(held);
 }
 
 template <class S>

@@ -35,10 +35,9 @@ constexpr F kInf = std::numeric_limits<F>::infinity();
 
 template <class Controller>
 struct Box {
-  Controller controller{};
+  Controller controller{};  ///< its fault() is the latched flag (sticky until reset)
   ControlSample<F> last{};  ///< the last accepted sample (diagnostics)
   F r_c = F(0), r_ref = F(0);
-  bool fault = false;  ///< latched: a sample was refused since init / reset
 };
 
 using SingleLoopBox = Box<SingleLoopController<F>>;
@@ -223,6 +222,11 @@ void write_u(const ControlSample<F>& s, float* u_out) noexcept {
   u_out[AUG_U_B] = s.u[aug::input::u_b];
 }
 
+/// The return code of an update: held (this sample), else computed with or without a fault.
+int status_of(const ControlSample<F>& s) noexcept {
+  return s.held ? AUG_HELD : s.fault ? AUG_FAULTED : AUG_OK;
+}
+
 // The loop gains of an algorithm preset (stw: k3 = 0).
 aug_loop_gains gains_of(const aug::control::AlgorithmParams<float>& a) {
   return a.kind == aug::control::Algorithm::stw
@@ -341,24 +345,16 @@ int aug_single_loop_update(aug_single_loop* c, const float x[AUG_STATE_SIZE],
   if (!c || !x || !ref || !u_out) return AUG_ERR_NULL;
   SingleLoopBox* b = box<SingleLoopBox>(c->opaque.bytes, kSingleLoopTag);
   if (!b) return AUG_ERR_NOT_INIT;
-  // The C++ flags are sticky; clear them so that fault() afterwards says whether THIS sample was
-  // refused (the flags never change the numbers), and latch them here instead.
-  b->controller.pitch().clear_fault();
-  b->controller.buoyancy().clear_fault();
   const ControlSample<F> s = b->controller.update(to_state(x), to_cpp(*ref), dt);
   write_u(s, u_out);
-  if (b->controller.fault()) {
-    b->fault = true;
-    return AUG_HELD;
-  }
-  b->last = s;
-  return b->fault ? AUG_FAULTED : AUG_OK;
+  if (!s.held) b->last = s;
+  return status_of(s);
 }
 
 int aug_single_loop_fault(const aug_single_loop* c) {
   if (!c) return 0;
   const SingleLoopBox* b = box<SingleLoopBox>(c->opaque.bytes, kSingleLoopTag);
-  return b && b->fault ? 1 : 0;
+  return b && b->controller.fault() ? 1 : 0;
 }
 
 void aug_single_loop_reset(aug_single_loop* c) {
@@ -367,7 +363,6 @@ void aug_single_loop_reset(aug_single_loop* c) {
   if (!b) return;
   b->controller.reset();
   b->last = {};
-  b->fault = false;
 }
 
 int aug_single_loop_diagnostics(const aug_single_loop* c, aug_diagnostics* out) {
@@ -422,31 +417,20 @@ int aug_cascade_update(aug_cascade* c, const float x[AUG_STATE_SIZE], const aug_
   if (!c || !x || !ref || !u_out) return AUG_ERR_NULL;
   CascadeBox* b = box<CascadeBox>(c->opaque.bytes, kCascadeTag);
   if (!b) return AUG_ERR_NOT_INIT;
-  // The cascade holds its whole output exactly when its inputs are refused (the same test as
-  // CascadeController::update); a non-finite internal result raises its (sticky) fault flag.
-  using aug::detail::is_finite;
-  bool inputs_ok = is_finite(dt) && dt > F(0) && is_finite(ref->theta_d) &&
-                   is_finite(ref->theta_d_dot) && is_finite(ref->theta_d_ddot) &&
-                   is_finite(ref->m_b_d) && is_finite(ref->m_b_d_dot);
-  for (int i = 0; i < aug::state::dynamic_size; ++i)
-    inputs_ok = inputs_ok && is_finite(x[i]);
-  const bool was_faulted = b->controller.fault();
   const ControlSample<F> s = b->controller.update(to_state(x), to_cpp(*ref), dt);
   write_u(s, u_out);
-  if (!inputs_ok || (b->controller.fault() && !was_faulted)) {
-    b->fault = true;
-    return AUG_HELD;
+  if (!s.held) {
+    b->last = s;
+    b->r_c = b->controller.mass_command();
+    b->r_ref = b->controller.mass_reference().r;
   }
-  b->last = s;
-  b->r_c = b->controller.mass_command();
-  b->r_ref = b->controller.mass_reference().r;
-  return b->fault || b->controller.fault() ? AUG_FAULTED : AUG_OK;
+  return status_of(s);
 }
 
 int aug_cascade_fault(const aug_cascade* c) {
   if (!c) return 0;
   const CascadeBox* b = box<CascadeBox>(c->opaque.bytes, kCascadeTag);
-  return b && (b->fault || b->controller.fault()) ? 1 : 0;
+  return b && b->controller.fault() ? 1 : 0;
 }
 
 void aug_cascade_reset(aug_cascade* c) {
@@ -456,7 +440,6 @@ void aug_cascade_reset(aug_cascade* c) {
   b->controller.reset();
   b->last = {};
   b->r_c = b->r_ref = F(0);
-  b->fault = false;
 }
 
 int aug_cascade_diagnostics(const aug_cascade* c, aug_diagnostics* out) {

@@ -121,8 +121,8 @@ struct Compare {
     if (check_diagnostics)
       same = same && same_bits(cpp.s1, d.s1) && same_bits(cpp.s2, d.s2) &&
              same_bits(cpp.z1, d.z1) && same_bits(cpp.z2, d.z2);
-    // C++ `valid` is !fault() (sticky); the C status is AUG_OK exactly then.
-    same = same && (cpp.valid == (status == AUG_OK));
+    // The C status says what the C++ sample says: held, else computed with a latched fault.
+    same = same && status == (cpp.held ? AUG_HELD : cpp.fault ? AUG_FAULTED : AUG_OK);
     if (!same) ++mismatches;
     ok += status == AUG_OK;
     held += status == AUG_HELD;
@@ -396,4 +396,56 @@ TEST_CASE("C API: implicit discretisation and limits reach the C++ controller", 
   CHECK(cmp.mismatches == 0);
   CHECK(cmp.ok == 900);
   CHECK(saturated > 0);  // the limits are active in this sequence
+}
+
+// The return code says whether THIS sample was held; aug_*_fault() says whether a fault is latched.
+// A refused sample is AUG_HELD even when a fault is already latched, including a refusal inside
+// the controller (a finite but absurd state whose accelerations overflow), and a good sample
+// after a latched fault is AUG_FAULTED.
+TEST_CASE("C API: held and latched fault are reported apart", "[capi]") {
+  const Manoeuvre m = manoeuvre();
+  float x[AUG_STATE_SIZE], bad[AUG_STATE_SIZE], huge[AUG_STATE_SIZE];
+  for (int i = 0; i < AUG_STATE_SIZE; ++i)
+    x[i] = bad[i] = huge[i] = static_cast<F>(m.x0[i]);
+  bad[AUG_THETA] = std::numeric_limits<F>::quiet_NaN();
+  huge[AUG_V1] = F(3e38);
+  const F dt = F(1e-3);
+
+  auto run = [&](auto& c, auto update, auto fault, auto reset) {
+    float u[2], good[2];
+    for (int k = 0; k < 10; ++k)
+      REQUIRE(update(&c, x, &m.ref, dt, good) == AUG_OK);
+    CHECK(fault(&c) == 0);
+    CHECK(update(&c, bad, &m.ref, dt, u) == AUG_HELD);
+    CHECK(fault(&c) == 1);
+    CHECK(same_bits(u[0], good[0]));  // the pitch loop refused (single loop: u_b is fresh)
+    // Already latched: a refused input, then a refusal inside the controller, are still held.
+    CHECK(update(&c, x, &m.ref, F(0), u) == AUG_HELD);
+    CHECK(update(&c, huge, &m.ref, dt, u) == AUG_HELD);
+    CHECK(same_bits(u[0], good[0]));  // the pitch loop refused (u_b may be fresh)
+    // A good sample: computed, the fault still latched.
+    CHECK(update(&c, x, &m.ref, dt, u) == AUG_FAULTED);
+    CHECK(fault(&c) == 1);
+    reset(&c);
+    CHECK(fault(&c) == 0);
+    CHECK(update(&c, x, &m.ref, dt, u) == AUG_OK);
+    // And a first refusal inside the controller, with no fault latched before.
+    CHECK(update(&c, huge, &m.ref, dt, u) == AUG_HELD);
+    CHECK(fault(&c) == 1);
+  };
+
+  SECTION("single loop") {
+    aug_single_loop_params p;
+    aug_table3_single_loop(AUG_SCENARIO_NOMINAL, AUG_ALGORITHM_GENERALIZED, &p);
+    aug_single_loop c;
+    REQUIRE(aug_single_loop_init(&c, &p, nullptr) == AUG_OK);
+    run(c, aug_single_loop_update, aug_single_loop_fault, aug_single_loop_reset);
+  }
+  SECTION("cascade") {
+    aug_cascade_params q;
+    aug_cascade_defaults(AUG_ALGORITHM_GENERALIZED, &q);
+    aug_cascade c;
+    REQUIRE(aug_cascade_init(&c, &q, nullptr) == AUG_OK);
+    run(c, aug_cascade_update, aug_cascade_fault, aug_cascade_reset);
+  }
 }

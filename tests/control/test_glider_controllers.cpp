@@ -129,7 +129,8 @@ TEST_CASE("Cascade on the glider: dive to climb in 20 s within the actuator limi
   double r_max = 0, v1_min = 1e9, w1_max = 0, ub_max = 0;
   for (int k = 0; k < 20000; ++k) {
     const ControlSample<double> cs = c.update(x, ref, dt);
-    REQUIRE(cs.valid);
+    REQUIRE_FALSE(cs.held);
+    REQUIRE_FALSE(cs.fault);
     w1_max = std::max(w1_max, std::abs(cs.u[input::w1]));
     ub_max = std::max(ub_max, std::abs(cs.u[input::u_b]));
     x = rk4_step(plant, x, cs.u, dt);
@@ -354,7 +355,8 @@ TEST_CASE("Faults: non-finite input or dt <= 0 holds the output, keeps z, raises
       REQUIRE(z[1] != 0.0);
       const ControlSample<double> out = c.update(*f.x, *f.r, f.dt);
       CHECK(c.fault());
-      CHECK_FALSE(out.valid);
+      CHECK(out.held);
+      CHECK(out.fault);
       CHECK(c.pitch().fault() == f.pitch);
       CHECK(c.buoyancy().fault() == f.buoyancy);
       if (f.pitch) {
@@ -370,7 +372,9 @@ TEST_CASE("Faults: non-finite input or dt <= 0 holds the output, keeps z, raises
       CHECK_FALSE(c.fault());
       // After clearing, the next valid sample runs normally and advances z.
       const SingleLoopController<double>::Integrals z_held = c.integrals();
-      CHECK(c.update(x, ref, dt).valid);
+      const ControlSample<double> next = c.update(x, ref, dt);
+      CHECK_FALSE(next.held);
+      CHECK_FALSE(next.fault);
       CHECK(c.integrals()[0] != z_held[0]);
       CHECK(c.integrals()[1] != z_held[1]);
     }
@@ -386,12 +390,14 @@ TEST_CASE("Faults: non-finite input or dt <= 0 holds the output, keeps z, raises
     bad_x[state::v1] = std::nan("");
     for (const double bad_dt : {0.0, -dt, std::nan("")}) {
       const ControlSample<double> out = c.update(x, ref, bad_dt);
-      CHECK_FALSE(out.valid);
+      CHECK(out.held);
+      CHECK(out.fault);
       CHECK(out.u == good.u);
       CHECK(c.integrals() == y);
     }
     const ControlSample<double> out = c.update(bad_x, ref, dt);
-    CHECK_FALSE(out.valid);
+    CHECK(out.held);
+    CHECK(out.fault);
     CHECK(out.u == good.u);
     CHECK(c.integrals() == y);
     CHECK(c.fault());
@@ -538,7 +544,8 @@ TEST_CASE("a second refused sample in a row still holds the output", "[control][
   ref.buoyancy.m_b_d = climb.m_b;
   auto x = dive.state();
   const auto good = c.update(x, ref, 1e-3).u;
-  c.update(x, ref, 0.0);   // refused: flag raised and left raised
+  const ControlSample<double> first = c.update(x, ref, 0.0);  // refused: flag raised, left raised
+  CHECK(first.held);
   x[state::omega2] = 0.3;  // a different state, so a rebuilt output would differ
   ref.buoyancy.m_b_d_dot = 0.05;
   const auto held = c.update(x, ref, 0.0).u;
@@ -546,4 +553,56 @@ TEST_CASE("a second refused sample in a row still holds the output", "[control][
   CHECK(held[input::w1] == good[input::w1]);
   CHECK(held[input::u_b] == good[input::u_b]);
   CHECK(c.pitch().last().w1 == good[input::w1]);
+}
+
+// held: this sample's commands are the previous ones; fault: latched until clear_fault().
+template <class Controller>
+void check_held_versus_fault(Controller c, const GliderState<double>& x,
+                             const GliderReference<double>& ref, const GliderState<double>& bad) {
+  const double dt = 1e-3;
+  ControlSample<double> good{};
+  for (int k = 0; k < 10; ++k)
+    good = c.update(x, ref, dt);
+  REQUIRE_FALSE(good.held);
+  REQUIRE_FALSE(good.fault);
+
+  const ControlSample<double> first = c.update(x, ref, 0.0);  // refused: held, fault latched
+  CHECK(first.held);
+  CHECK(first.fault);
+  CHECK(first.u == good.u);
+
+  // Refused again with the fault already latched: still reported as held.
+  const ControlSample<double> again = c.update(bad, ref, dt);
+  CHECK(again.held);
+  CHECK(again.fault);
+  CHECK(again.u[input::w1] == good.u[input::w1]);  // the pitch loop refused (u_b may be fresh)
+
+  // A good sample after the latched fault: computed (not held), the fault still latched.
+  const ControlSample<double> after = c.update(x, ref, dt);
+  CHECK_FALSE(after.held);
+  CHECK(after.fault);
+  CHECK(c.fault());
+
+  c.clear_fault();
+  const ControlSample<double> cleared = c.update(x, ref, dt);
+  CHECK_FALSE(cleared.held);
+  CHECK_FALSE(cleared.fault);
+}
+
+TEST_CASE("ControlSample: held (this sample) is not the latched fault",
+          "[control][glider][fault]") {
+  const GliderReference<double> ref = reference_of(trim<double>(25));
+  const GliderState<double> x = perturbed_climb();
+  // Finite but absurd: the model's accelerations overflow, so the refusal is internal (the
+  // equivalent control and the limits are not finite), not an input check.
+  GliderState<double> huge = x;
+  huge[state::v1] = 1e300;
+  SECTION("single loop") {
+    check_held_versus_fault(
+        SingleLoopController<double>::create(paper_params<double>(true)).value(), x, ref, huge);
+  }
+  SECTION("cascade") {
+    check_held_versus_fault(CascadeController<double>::create(cascade_params<double>()).value(), x,
+                            ref, huge);
+  }
 }

@@ -78,9 +78,10 @@ TEMPLATE_TEST_CASE("update() and continuous() do not allocate", "[control][alloc
       acc += stw.continuous(s, stw.z()).v + vgstw.continuous(s, S(0), {S(0), S(1)}).z_dot;
       s += S(1e-3) * (v / S(3) + S(0.2));
     }
-    stw.update(std::numeric_limits<S>::quiet_NaN(), S(1e-3));  // fault path too
+    const S held = stw.update(std::numeric_limits<S>::quiet_NaN(), S(1e-3));  // fault path too
     CHECK(allocations() == 0);
     CHECK(std::isfinite(static_cast<double>(acc)));
     CHECK(stw.fault());
+    CHECK(held == stw.output());
   }
 }

@@ -10,15 +10,19 @@ extern "C" {
 #endif
 
 /* ---- return codes --------------------------------------------------------------------------- */
+/* An update returns exactly one of AUG_OK, AUG_HELD, AUG_FAULTED (or an AUG_ERR_*): whether THIS
+ * sample was held, and, when it was not, whether a fault is latched. The latched flag itself is
+ * always aug_*_fault() (sticky until *_reset()); after AUG_HELD it is 1. */
 /* Success; update: the output was computed and no fault is latched. */
 #define AUG_OK 0
 /* update: this sample was refused (non-finite state or reference, dt not finite or <= 0, or a
- * non-finite internal result). The refusing channel's command (single loop), or the whole output
- * (cascade, refused inputs), is the last accepted one (zero before the first). Latches the fault
+ * non-finite internal result), whether or not a fault was already latched. The refusing
+ * channel's command, or the whole output (cascade, refused inputs or pitch loops), is the last
+ * accepted one (zero before the first), and the diagnostics are not updated. Latches the fault
  * flag. */
 #define AUG_HELD 1
-/* update: the output was computed, but the fault flag is latched from an earlier sample;
- * *_reset() clears it. */
+/* update: the output was computed (not held), but the fault flag is latched from an earlier
+ * sample; *_reset() clears it. */
 #define AUG_FAULTED 2
 /* init / trim: a parameter is refused; the aug_error says which and why. */
 #define AUG_ERR_PARAM (-1)
@@ -178,7 +182,8 @@ int aug_single_loop_init(aug_single_loop* c, const aug_single_loop_params* p, au
  * dt [s]. Returns AUG_OK, AUG_HELD, AUG_FAULTED, AUG_ERR_NULL or AUG_ERR_NOT_INIT. */
 int aug_single_loop_update(aug_single_loop* c, const float x[AUG_STATE_SIZE],
                            const aug_reference* ref, float dt, float u_out[AUG_INPUT_SIZE]);
-/* 1 when a sample was refused since init / the last reset, else 0 (also 0 for NULL). */
+/* The latched fault flag: 1 when a sample was refused (AUG_HELD) since init / the last reset,
+ * else 0 (also 0 for NULL). */
 int aug_single_loop_fault(const aug_single_loop* c);
 /* Integrals, held outputs and the fault flag back to zero; the parameters are kept. */
 void aug_single_loop_reset(aug_single_loop* c);

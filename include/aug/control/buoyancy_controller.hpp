@@ -59,8 +59,9 @@ class BuoyancyController {
   const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return channel_.algorithm(); }
   Scalar z() const noexcept { return channel_.z(); }
 
-  BuoyancyOutput<Scalar> continuous(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar z,
-                                    Scalar delta2 = Scalar(0)) const noexcept {
+  [[nodiscard]] BuoyancyOutput<Scalar> continuous(Scalar m_b, const BuoyancyReference<Scalar>& ref,
+                                                  Scalar z,
+                                                  Scalar delta2 = Scalar(0)) const noexcept {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
     if (!prepare(m_b, ref, delta2, out, u_eq)) return out;
@@ -72,27 +73,34 @@ class BuoyancyController {
   }
 
   /// Sampled form; a non-finite input holds the last u_b and raises fault().
-  Scalar update(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar dt,
-                Scalar delta2 = Scalar(0)) noexcept {
+  [[nodiscard]] Scalar update(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar dt,
+                              Scalar delta2 = Scalar(0)) noexcept {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
     Scalar v{};
     if (!prepare(m_b, ref, delta2, out, u_eq)) {
       channel_.refuse();
+      held_ = true;
       return last_.u_b;
     }
+    held_ = true;
     if (!channel_.step(out.s2, dt, shifted_limits(m_b, u_eq), v)) return last_.u_b;
     out.u_b = u_eq + v;
     last_ = out;
+    held_ = false;
     return out.u_b;
   }
 
   const BuoyancyOutput<Scalar>& last() const noexcept { return last_; }
+  /// The last update() was refused and returned the held command (last().u_b).
+  bool held() const noexcept { return held_; }
+  /// Latched by a refused update(); sticky until clear_fault() or reset().
   bool fault() const noexcept { return channel_.fault(); }
   void clear_fault() noexcept { channel_.clear_fault(); }
   void reset() noexcept {
     channel_.reset();
     last_ = {};
+    held_ = false;
   }
 
  private:
@@ -119,6 +127,7 @@ class BuoyancyController {
   Params params_{};
   detail::SlidingChannel<Scalar> channel_{};
   BuoyancyOutput<Scalar> last_{};
+  bool held_ = false;
 };
 
 }  // namespace aug::control

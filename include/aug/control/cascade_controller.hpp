@@ -77,8 +77,9 @@ class CascadeController {
   }
 
   /// Sampled form. The filter starts at the measured mass position on the first update.
-  ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref, Scalar dt,
-                               const KnownDisturbance<Scalar>& d = {}) noexcept {
+  [[nodiscard]] ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref,
+                                             Scalar dt,
+                                             const KnownDisturbance<Scalar>& d = {}) noexcept {
     ControlSample<Scalar> out;
     out.z1 = outer_.z();
     out.z2 = buoyancy_.z();
@@ -103,22 +104,24 @@ class CascadeController {
     out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
     out.s1 = o.s1;
     out.s2 = buoyancy_.last().s2;
-    out.valid = !fault();
+    out.held = buoyancy_.held();  // the buoyancy loop may refuse on its own (non-finite result)
+    out.fault = fault();
     last_u_ = out.u;
     last_r_c_ = r_c;
     return out;
   }
 
   /// Continuous form at integrals y = [z1, z2, z_r, r_ref, r_ref_dot]; dy/dt into y_dot.
-  ControlSample<Scalar> continuous(const State& x, const GliderReference<Scalar>& ref,
-                                   const Integrals& y, Integrals& y_dot,
-                                   const KnownDisturbance<Scalar>& d = {}) const noexcept {
+  [[nodiscard]] ControlSample<Scalar> continuous(
+      const State& x, const GliderReference<Scalar>& ref, const Integrals& y, Integrals& y_dot,
+      const KnownDisturbance<Scalar>& d = {}) const noexcept {
     ControlSample<Scalar> out;
     y_dot.setZero();
     out.z1 = y[0];
     out.z2 = y[1];
+    out.fault = fault();
     if (!finite_inputs(x, ref) || !y.allFinite()) {
-      out.valid = false;
+      out.held = true;
       return out;
     }
     Outer o;
@@ -133,7 +136,7 @@ class CascadeController {
     out.u << in.u_eq + di.v, b.u_b;
     out.s1 = o.s1;
     out.s2 = b.s2;
-    out.valid = dv.valid && di.valid && b.valid;
+    out.held = !(dv.valid && di.valid && b.valid);
     y_dot << dv.z_dot, b.z_dot, di.z_dot, fs.r_dot, filter_.acceleration(fs, r_c);
     return out;
   }
@@ -224,10 +227,11 @@ class CascadeController {
     return l;
   }
 
-  // A refused sample: the last commands are held, nothing else changes.
+  // A refused sample: the last commands are held, nothing else changes (the fault is latched).
   ControlSample<Scalar> hold(ControlSample<Scalar>& out) const noexcept {
     out.u = last_u_;
-    out.valid = false;
+    out.held = true;
+    out.fault = fault();
     return out;
   }
 

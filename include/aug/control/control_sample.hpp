@@ -1,6 +1,7 @@
 #pragma once
 // What one evaluation of a two-channel structure (SingleLoopController, CascadeController)
-// returns: the commands and what a trace shows.
+// returns: the commands, what a trace shows, whether this sample was held and whether a fault
+// is latched.
 
 #include "aug/control/references.hpp"
 #include "aug/model/state.hpp"
@@ -12,7 +13,14 @@ struct ControlSample {
   GliderInput<Scalar> u = GliderInput<Scalar>::Zero();  ///< [w1, u_b]
   Scalar s1{}, s2{};  ///< sliding variables of the pitch and buoyancy loops
   Scalar z1{}, z2{};  ///< super-twisting integrals of the pitch and buoyancy loops
-  bool valid = true;
+  /// update(): this sample was refused (non-finite state, reference or dt, invalid limits, or a
+  /// non-finite internal result), by at least one channel: the refused commands are the previous
+  /// accepted ones (zero before the first) and the refused loops' integrals did not advance.
+  /// continuous(): the evaluation was refused (non-finite input); u is then not meaningful.
+  bool held = false;
+  /// A fault is latched: a sample was refused since create(), clear_fault() or reset() (this one
+  /// included). Sticky: a good sample after a fault reports held = false, fault = true.
+  bool fault = false;
 };
 
 }  // namespace aug::control

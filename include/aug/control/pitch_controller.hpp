@@ -84,8 +84,8 @@ class PitchController {
 
   /// Continuous form at integral value z: w1 and dz/dt, for a simulator integrating z.
   /// `delta1` is used only with known_disturbance.
-  PitchOutput<Scalar> continuous(const State& x, const PitchReference<Scalar>& ref, Scalar z,
-                                 Scalar delta1 = Scalar(0)) const noexcept {
+  [[nodiscard]] PitchOutput<Scalar> continuous(const State& x, const PitchReference<Scalar>& ref,
+                                               Scalar z, Scalar delta1 = Scalar(0)) const noexcept {
     PitchOutput<Scalar> out;
     Scalar g1{};
     if (!prepare(x, ref, delta1, out, g1)) return out;
@@ -98,28 +98,35 @@ class PitchController {
 
   /// Sampled form: w1 for this sample, advancing z by dt. A non-finite state or reference holds
   /// the last w1 and raises fault(); the internal state is unchanged.
-  Scalar update(const State& x, const PitchReference<Scalar>& ref, Scalar dt,
-                Scalar delta1 = Scalar(0)) noexcept {
+  [[nodiscard]] Scalar update(const State& x, const PitchReference<Scalar>& ref, Scalar dt,
+                              Scalar delta1 = Scalar(0)) noexcept {
     PitchOutput<Scalar> out;
     Scalar g1{};
     Scalar v{};
     if (!prepare(x, ref, delta1, out, g1)) {
       channel_.refuse();
+      held_ = true;
       return last_.w1;
     }
+    held_ = true;
     if (!channel_.step(out.s1, dt, shifted_limits(out.u1_eq, g1), v)) return last_.w1;
     out.w1 = to_w1(v, out.u1_eq, g1);
     last_ = out;
+    held_ = false;
     return out.w1;
   }
 
   /// The last accepted sample (w1, s1, u1_eq).
   const PitchOutput<Scalar>& last() const noexcept { return last_; }
+  /// The last update() was refused and returned the held command (last().w1).
+  bool held() const noexcept { return held_; }
+  /// Latched by a refused update(); sticky until clear_fault() or reset().
   bool fault() const noexcept { return channel_.fault(); }
   void clear_fault() noexcept { channel_.clear_fault(); }
   void reset() noexcept {
     channel_.reset();
     last_ = {};
+    held_ = false;
   }
 
   /// s1 = c1 e1 + e1_dot.
@@ -163,6 +170,7 @@ class PitchController {
   GliderModel<Scalar> model_{};
   detail::SlidingChannel<Scalar> channel_{};
   PitchOutput<Scalar> last_{};
+  bool held_ = false;
 };
 
 }  // namespace aug::control

@@ -44,8 +44,9 @@ class SingleLoopController {
   }
 
   /// Sampled form: the commands for this sample; advances both integrals by dt.
-  ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref, Scalar dt,
-                               const KnownDisturbance<Scalar>& d = {}) noexcept {
+  [[nodiscard]] ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref,
+                                             Scalar dt,
+                                             const KnownDisturbance<Scalar>& d = {}) noexcept {
     ControlSample<Scalar> out;
     out.z1 = pitch_.z();  // the integrals this sample's output uses (z_k, before the update)
     out.z2 = buoyancy_.z();
@@ -53,14 +54,15 @@ class SingleLoopController {
     out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
     out.s1 = pitch_.last().s1;
     out.s2 = buoyancy_.last().s2;
-    out.valid = !fault();
+    out.held = pitch_.held() || buoyancy_.held();
+    out.fault = fault();
     return out;
   }
 
   /// Continuous form at integrals z: the commands, and dz/dt into z_dot.
-  ControlSample<Scalar> continuous(const State& x, const GliderReference<Scalar>& ref,
-                                   const Integrals& z, Integrals& z_dot,
-                                   const KnownDisturbance<Scalar>& d = {}) const noexcept {
+  [[nodiscard]] ControlSample<Scalar> continuous(
+      const State& x, const GliderReference<Scalar>& ref, const Integrals& z, Integrals& z_dot,
+      const KnownDisturbance<Scalar>& d = {}) const noexcept {
     const PitchOutput<Scalar> p = pitch_.continuous(x, ref.pitch, z[0], d.delta1);
     const BuoyancyOutput<Scalar> b =
         buoyancy_.continuous(x[state::m_b], ref.buoyancy, z[1], d.delta2);
@@ -70,7 +72,8 @@ class SingleLoopController {
     out.s2 = b.s2;
     out.z1 = z[0];
     out.z2 = z[1];
-    out.valid = p.valid && b.valid;
+    out.held = !(p.valid && b.valid);
+    out.fault = fault();
     z_dot << p.z_dot, b.z_dot;
     return out;
   }
@@ -78,9 +81,12 @@ class SingleLoopController {
   Integrals integrals() const noexcept { return Integrals(pitch_.z(), buoyancy_.z()); }
   /// Integrals for the continuous form starting at x: the current z1, z2.
   Integrals initial_integrals(const State& /*x*/) const noexcept { return integrals(); }
-  void set_integrals(const Integrals& z) noexcept {
-    pitch_.algorithm().state().set_z(z[0]);
-    buoyancy_.algorithm().state().set_z(z[1]);
+  /// Sets [z1, z2] (each clamped to its z_max). A non-finite value is refused and neither set.
+  [[nodiscard]] Status set_integrals(const Integrals& z) noexcept {
+    for (int i = 0; i < integral_count; ++i)
+      if (!aug::detail::is_finite(z[i])) return Error{"z", "must be finite", double(z[i])};
+    const Status st = pitch_.algorithm().state().set_z(z[0]);
+    return st ? buoyancy_.algorithm().state().set_z(z[1]) : st;
   }
 
   bool fault() const noexcept { return pitch_.fault() || buoyancy_.fault(); }

@@ -13,21 +13,32 @@ class SlidingChannel {
   SlidingChannel() = default;
   explicit SlidingChannel(const SuperTwistingAlgorithm<Scalar>& a) noexcept : algorithm_(a) {}
 
-  /// Continuous form at integral z within `limits` (the object is not changed).
-  Derivative<Scalar> evaluate(Scalar s, Scalar z,
-                              const OutputLimits<Scalar>& limits) const noexcept {
+  /// Continuous form at integral z within `limits` (the object is not changed). Invalid limits
+  /// (NaN, v_min > v_max) give {valid = false}.
+  [[nodiscard]] Derivative<Scalar> evaluate(Scalar s, Scalar z,
+                                            const OutputLimits<Scalar>& limits) const noexcept {
     SuperTwistingAlgorithm<Scalar> alg = algorithm_;
-    alg.state().set_output_limits(limits);
+    if (!alg.state().set_output_limits(limits)) {  // e.g. NaN from a non-finite u_eq
+      Derivative<Scalar> d;
+      d.valid = false;
+      return d;
+    }
     return alg.continuous(s, z);
   }
 
-  /// Sampled step within `limits`. False when the algorithm refused the sample (z unchanged);
-  /// detected even when an earlier refusal left the flag raised.
-  bool step(Scalar s, Scalar dt, const OutputLimits<Scalar>& limits, Scalar& v) noexcept {
+  /// Sampled step within `limits`. False when the sample was refused (z unchanged, v the held
+  /// output, fault raised): by the algorithm, or because `limits` are invalid (NaN, e.g. from a
+  /// non-finite equivalent control). Detected even when an earlier refusal left the flag raised.
+  [[nodiscard]] bool step(Scalar s, Scalar dt, const OutputLimits<Scalar>& limits,
+                          Scalar& v) noexcept {
     auto& st = algorithm_.state();
-    st.set_output_limits(limits);
     if (st.fault()) fault_ = true;  // keep an earlier refusal visible
     st.clear_fault();
+    if (!st.set_output_limits(limits)) {
+      fault_ = true;
+      v = st.output();
+      return false;
+    }
     v = algorithm_.update(s, dt);
     if (st.fault()) fault_ = true;
     return !st.fault();

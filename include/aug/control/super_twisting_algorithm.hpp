@@ -169,8 +169,9 @@ class SuperTwistingAlgorithm {
     return dispatch(*this, [&](const auto& a) { return a.continuous(s, z); });
   }
 
-  /// One sample: the output v_k (the held output when the sample is refused; see state()).
-  [[nodiscard]] Scalar update(Scalar s, Scalar dt) noexcept {
+  /// One sample: the output v_k (the held output when the sample is refused; see state()). Not
+  /// [[nodiscard]]: the output is also state().output().
+  Scalar update(Scalar s, Scalar dt) noexcept {
     return dispatch(*this, [&](auto& a) { return a.update(s, dt); });
   }
 

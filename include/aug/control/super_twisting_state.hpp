@@ -231,7 +231,7 @@ class ConstantGainSuperTwisting : public SuperTwistingState<typename P::Scalar> 
   const Params& params() const noexcept { return params_; }
 
   /// {v, dz/dt} at (s, z), for a simulator that integrates z with the plant.
-  Derivative<Scalar> continuous(Scalar s, Scalar z) const noexcept {
+  [[nodiscard]] Derivative<Scalar> continuous(Scalar s, Scalar z) const noexcept {
     return this->evaluate_continuous(s, z, params_.gains());
   }
 

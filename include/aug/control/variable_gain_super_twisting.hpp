@@ -91,7 +91,8 @@ class VariableGainSuperTwisting : public detail::SuperTwistingState<Scalar> {
   const Params& params() const noexcept { return params_; }
 
   /// {v, dz/dt} at (s, z) with the current bounds; invalid bounds give {valid = false}.
-  Derivative<Scalar> continuous(Scalar s, Scalar z, const Bounds& bounds) const noexcept {
+  [[nodiscard]] Derivative<Scalar> continuous(Scalar s, Scalar z,
+                                              const Bounds& bounds) const noexcept {
     if (!bounds.validate()) {
       Derivative<Scalar> d;
       d.valid = false;
@@ -99,7 +100,7 @@ class VariableGainSuperTwisting : public detail::SuperTwistingState<Scalar> {
     }
     return this->evaluate_continuous(s, z, generalized(params_.gains(bounds)));
   }
-  Derivative<Scalar> continuous(Scalar s, Scalar z) const noexcept {
+  [[nodiscard]] Derivative<Scalar> continuous(Scalar s, Scalar z) const noexcept {
     return continuous(s, z, params_.bounds);
   }
 

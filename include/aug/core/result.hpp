@@ -14,8 +14,9 @@ struct Error {
   double limit = 0.0;
 };
 
+/// [[nodiscard]]: a refused Status or Result is never dropped silently.
 template <class T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(const T& value) : value_(value), ok_(true) {}       // NOLINT: implicit by design
   Result(const Error& error) : error_(error), ok_(false) {}  // NOLINT

@@ -227,7 +227,9 @@ RunResult simulate(const GliderParameters<double>& plant_params, Loop& loop,
     res.t_end = t;
     ++res.samples;
     if (stop || k == n) break;
-    rk4.integrate_n(sys, y, t, t + Ts, o.rk4_substeps);
+    // Only refuses invalid arguments (checked by validate()); a non-finite state is caught by
+    // the next envelope check. (Minimal fix for [[nodiscard]]: this file is being refactored.)
+    static_cast<void>(rk4.integrate_n(sys, y, t, t + Ts, o.rk4_substeps));
   }
   return res;
 }

@@ -66,7 +66,7 @@ extern "C" __attribute__((noinline)) void aug_fw_single_loop_step() {
   const ControlSample<S> out = g_single.update(read_state(), read_reference(), aug_fw_dt);
   aug_fw_w1 = out.u[input::w1];
   aug_fw_u_b = out.u[input::u_b];
-  if (!out.valid) aug_fw_fault = true;
+  if (out.fault) aug_fw_fault = true;
 }
 
 extern "C" __attribute__((noinline)) void aug_fw_cascade_step() {
