@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/glider_plant.hpp"
 

@@ -8,7 +8,8 @@
 #include <string>
 
 #include "aug/control/cascade_controller.hpp"
-#include "aug/control/table3_gains.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/trim.hpp"
 

@@ -9,7 +9,8 @@
 
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/pitch_reference_shaper.hpp"
-#include "aug/control/table3_gains.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/trim.hpp"
 

@@ -6,36 +6,10 @@
 #include <Eigen/Core>
 
 #include "aug/control/buoyancy_controller.hpp"
+#include "aug/control/control_sample.hpp"
 #include "aug/control/pitch_controller.hpp"
 
 namespace aug::control {
-
-/// References of both channels.
-template <class Scalar>
-struct GliderReference {
-  PitchReference<Scalar> pitch{};
-  BuoyancyReference<Scalar> buoyancy{};
-};
-
-/// The disturbances a "known disturbance" controller is told about (paper's variant only).
-template <class Scalar>
-struct KnownDisturbance {
-  Scalar delta1{};
-  Scalar delta2{};
-};
-
-/// One evaluation of a two-channel structure: the commands and what a trace shows.
-template <class Scalar>
-struct ControlSample {
-  GliderInput<Scalar> u = GliderInput<Scalar>::Zero();  ///< [w1, u_b]
-  Scalar s1{}, s2{};  ///< sliding variables of the pitch and buoyancy loops
-  Scalar z1{}, z2{};  ///< super-twisting integrals of the pitch and buoyancy loops
-  Scalar s_m{};       ///< the cascade's inner mass-position surface [m/s] (0 in the paper's law)
-  /// An actuator (mass command at the rail, w1, pump rate or tank) has been at its limit longer
-  /// than the structure's saturation_time: it is out of authority. Sticky until reset().
-  bool saturated = false;
-  bool valid = true;
-};
 
 template <class Scalar>
 struct SingleLoopParams {
@@ -70,8 +44,9 @@ class SingleLoopController {
   }
 
   /// Sampled form: the commands for this sample; advances both integrals by dt.
-  ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref, Scalar dt,
-                               const KnownDisturbance<Scalar>& d = {}) noexcept {
+  [[nodiscard]] ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref,
+                                             Scalar dt,
+                                             const KnownDisturbance<Scalar>& d = {}) noexcept {
     ControlSample<Scalar> out;
     out.z1 = pitch_.z();  // the integrals this sample's output uses (z_k, before the update)
     out.z2 = buoyancy_.z();
@@ -79,14 +54,15 @@ class SingleLoopController {
     out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
     out.s1 = pitch_.last().s1;
     out.s2 = buoyancy_.last().s2;
-    out.valid = !fault();
+    out.held = pitch_.held() || buoyancy_.held();
+    out.fault = fault();
     return out;
   }
 
   /// Continuous form at integrals z: the commands, and dz/dt into z_dot.
-  ControlSample<Scalar> continuous(const State& x, const GliderReference<Scalar>& ref,
-                                   const Integrals& z, Integrals& z_dot,
-                                   const KnownDisturbance<Scalar>& d = {}) const noexcept {
+  [[nodiscard]] ControlSample<Scalar> continuous(
+      const State& x, const GliderReference<Scalar>& ref, const Integrals& z, Integrals& z_dot,
+      const KnownDisturbance<Scalar>& d = {}) const noexcept {
     const PitchOutput<Scalar> p = pitch_.continuous(x, ref.pitch, z[0], d.delta1);
     const BuoyancyOutput<Scalar> b =
         buoyancy_.continuous(x[state::m_b], ref.buoyancy, z[1], d.delta2);
@@ -96,7 +72,8 @@ class SingleLoopController {
     out.s2 = b.s2;
     out.z1 = z[0];
     out.z2 = z[1];
-    out.valid = p.valid && b.valid;
+    out.held = !(p.valid && b.valid);
+    out.fault = fault();
     z_dot << p.z_dot, b.z_dot;
     return out;
   }
@@ -104,9 +81,12 @@ class SingleLoopController {
   Integrals integrals() const noexcept { return Integrals(pitch_.z(), buoyancy_.z()); }
   /// Integrals for the continuous form starting at x: the current z1, z2.
   Integrals initial_integrals(const State& /*x*/) const noexcept { return integrals(); }
-  void set_integrals(const Integrals& z) noexcept {
-    pitch_.algorithm().state().set_z(z[0]);
-    buoyancy_.algorithm().state().set_z(z[1]);
+  /// Sets [z1, z2] (each clamped to its z_max). A non-finite value is refused and neither set.
+  [[nodiscard]] Status set_integrals(const Integrals& z) noexcept {
+    for (int i = 0; i < integral_count; ++i)
+      if (!aug::detail::is_finite(z[i])) return Error{"z", "must be finite", double(z[i])};
+    const Status st = pitch_.algorithm().state().set_z(z[0]);
+    return st ? buoyancy_.algorithm().state().set_z(z[1]) : st;
   }
 
   bool fault() const noexcept { return pitch_.fault() || buoyancy_.fault(); }

@@ -7,8 +7,9 @@
 #include <cstdint>
 
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/cascade_presets.hpp"
+#include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
-#include "aug/control/table3_gains.hpp"
 
 using namespace aug;
 using namespace aug::control;
@@ -65,7 +66,7 @@ extern "C" __attribute__((noinline)) void aug_fw_single_loop_step() {
   const ControlSample<S> out = g_single.update(read_state(), read_reference(), aug_fw_dt);
   aug_fw_w1 = out.u[input::w1];
   aug_fw_u_b = out.u[input::u_b];
-  if (!out.valid) aug_fw_fault = true;
+  if (out.fault) aug_fw_fault = true;
 }
 
 extern "C" __attribute__((noinline)) void aug_fw_cascade_step() {
