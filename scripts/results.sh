@@ -1,10 +1,22 @@
 #!/usr/bin/env bash
-# Regenerate docs/results.md (metrics tables of both structures, RK4 and CVODE) and the figures
-# in docs/figures/ from fresh aug_sim runs. Usage: scripts/results.sh (after scripts/run.sh built)
+# Regenerate docs/results.md (metrics tables of both structures, RK4 and CVODE), the figures
+# in docs/figures/ and the trace-column table of docs/aug_sim.md from fresh aug_sim runs.
+# Usage: scripts/results.sh (after scripts/run.sh built)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sim=./build/apps/aug_sim
 [ -x "$sim" ] || { echo "results.sh: build first (bash scripts/run.sh)" >&2; exit 1; }
+# docs/aug_sim.md's table of trace columns, generated from the code (sim::Columns<TraceRow>);
+# the ctest docs_trace_columns checks that the two agree.
+columns=$("$sim" --list-columns)
+/usr/bin/python3 - "$columns" <<'PY'
+import sys
+p = "docs/aug_sim.md"
+s = open(p).read()
+begin, end = "<!-- trace-columns:begin -->", "<!-- trace-columns:end -->"
+a, b = s.index(begin) + len(begin), s.index(end)
+open(p, "w").write(s[:a] + "\n" + sys.argv[1] + "\n" + s[b:])
+PY
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for s in cascade paper; do
@@ -105,4 +117,4 @@ end = "<!-- results:end -->"
 a, b = s.index(begin) + len(begin), s.index(end)
 open(p, "w").write(s[:a] + "\n" + sys.argv[1] + "\n" + s[b:])
 PY
-echo "wrote docs/results.md, docs/figures/ and the README summary"
+echo "wrote docs/results.md, docs/figures/, the README summary and the docs/aug_sim.md column table"

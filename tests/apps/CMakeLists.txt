@@ -51,6 +51,10 @@ if(TARGET aug_sim)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)
   endforeach()
   aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
+  # docs/aug_sim.md's table of trace columns is generated from the code (scripts/results.sh).
+  add_test(NAME docs_trace_columns
+           COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DDOC=${PROJECT_SOURCE_DIR}/docs/aug_sim.md
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/TraceColumnsDoc.cmake)
   aug_add_cli_test(apps_sim_list EXIT 0
     STDOUT "(^|\n)disturbance +[^\n]*disturbance[.]toml\n.*(^|\n)nominal +[^\n]*nominal[.]toml\n.*(^|\n)parameter_variation +[^\n]*parameter_variation[.]toml\n"
     COMMAND ${sim} --list)
