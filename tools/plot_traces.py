@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Turn the CSV traces written by aug_sim into figures (PNG by default).
 
-Reads DIR/<scenario>_<controller>.csv (controller: stw or vgstw) and DIR/metrics.csv and writes,
-for every scenario, one multi-panel figure per topic with STW and VGSTW overlaid:
+Reads DIR/metrics.csv (one row per run: its `scenario` and `controller` name the trace
+DIR/<scenario>_<controller>.csv) and writes, for every scenario, one multi-panel figure per topic
+with every controller of that scenario overlaid (stw and vgstw are labelled STW and VGSTW, any other
+controller by its name):
 
   <scenario>_pitch_buoyancy.<fmt>  theta and m_em with their references (paper Figs. 2, 5, 8a)
   <scenario>_commands.<fmt>        w1 and u_b (paper Figs. 3, 6, 8b)
@@ -10,8 +12,12 @@ for every scenario, one multi-panel figure per topic with STW and VGSTW overlaid
   <scenario>_internal.<fmt>        r_p1, r_p1_dot, V, v1, alpha, xi (not shown in the paper)
   <scenario>_glide_path.<fmt>      depth z against x (depth axis pointing down)
 
-Exit status: 0 figures written, 1 data error (missing/malformed CSV, no traces), 2 usage error
-(bad arguments, missing DIR, unknown scenario), 3 matplotlib not available.
+Columns are found by name in each file's header; only the ones the figures use are required
+(PLOTTED_COLUMNS, METRICS_REQUIRED), others are ignored.
+
+Exit status: 0 figures written, 1 data error (missing/malformed CSV, a column the plots need
+missing, a trace listed in metrics.csv missing, no traces), 2 usage error (bad arguments, missing
+DIR, unknown scenario), 3 matplotlib not available.
 Only the standard library, numpy and matplotlib (Agg backend) are used.
 """
 
@@ -24,16 +30,19 @@ import sys
 
 PROG = "plot_traces.py"
 
-TRACE_COLUMNS = ("t,theta,omega2,v1,v3,r_p1,r_p1_dot,m_b,x,z,m_em,alpha,xi,V,theta_ref,m_em_ref,"
-                 "w1,u_b,delta1,delta2,s1,s2,z1,z2").split(",")
-METRICS_COLUMNS = ("scenario,controller,integrator,status,t_end,theta_settling_time,theta_sse,"
-                   "m_em_settling_time,m_em_sse,s1_band,s2_band,iae_theta,w1_total_variation,"
-                   "u_b_total_variation").split(",")
-METRICS_TEXT_COLUMNS = {"scenario", "controller", "integrator", "status", "structure"}
-CONTROLLERS = ("stw", "vgstw")  # plotting order
-CONTROLLER_LABEL = {"stw": "STW", "vgstw": "VGSTW"}
-CONTROLLER_COLOR = {"stw": "tab:blue", "vgstw": "tab:orange"}
-TRACE_NAME = re.compile(r"^(?P<scenario>.+)_(?P<controller>vgstw|stw)\.csv$", re.IGNORECASE)
+# The trace columns the figures use (aug_sim writes more: docs/aug_sim.md, "Trace columns").
+PLOTTED_COLUMNS = ("t", "theta", "theta_ref", "m_em", "m_em_ref", "w1", "u_b", "delta1", "delta2",
+                   "s1", "s2", "r_p1", "r_p1_dot", "V", "v1", "alpha", "xi", "x", "z")
+# metrics.csv: what finds the traces and marks envelope exits; the rest is optional.
+METRICS_REQUIRED = ("scenario", "controller", "status")
+METRICS_NUMERIC = {"t_end", "first_exit_time", "theta_settling_time", "theta_sse",
+                   "m_em_settling_time", "m_em_sse", "s1_band", "s2_band", "iae_theta",
+                   "w1_total_variation", "u_b_total_variation"}
+KNOWN_CONTROLLERS = {"stw": ("STW", "tab:blue"), "vgstw": ("VGSTW", "tab:orange")}
+OTHER_COLORS = ("tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive",
+                "tab:cyan", "tab:gray")
+# Without metrics.csv (--no-metrics): <scenario>_<controller>.csv, the controller after the last _.
+TRACE_NAME = re.compile(r"^(?P<scenario>.+)_(?P<controller>[^_]+)\.csv$")
 STRUCTURE_WORDS = ((re.compile(r"(^|[_\-.])cascade([_\-.]|$)", re.I), "cascade"),
                    (re.compile(r"(^|[_\-.])single[_\-.]?loop([_\-.]|$)", re.I), "single-loop"))
 TOPICS = ("pitch_buoyancy", "commands", "sliding", "internal", "glide_path")
@@ -91,18 +100,20 @@ def _open_csv(path):
         raise DataError(f"{path}: cannot open: {e.strerror or e}") from None
 
 
-def read_trace(path):
-    """Return {column: numpy array} for a trace; non-finite values are kept (nan/inf)."""
+def read_trace(path, columns=PLOTTED_COLUMNS):
+    """Return {column: numpy array} for the named columns of a trace, found by name in its header
+    (other columns are ignored); non-finite values are kept (nan/inf)."""
     import numpy as np
     with _open_csv(path) as f:
         try:
             reader = csv.reader(f)
             header = _read_header(path, reader)
-            missing = [c for c in TRACE_COLUMNS if c not in header]
+            missing = [c for c in columns if c not in header]
             if missing:
-                raise DataError(f"{path}: wrong header: missing column(s): {', '.join(missing)}")
-            index = {c: header.index(c) for c in TRACE_COLUMNS}
-            cols = {c: [] for c in TRACE_COLUMNS}
+                raise DataError(f"{path}: wrong header: missing column(s) the plots need: "
+                                f"{', '.join(missing)}")
+            index = {c: header.index(c) for c in columns}
+            cols = {c: [] for c in columns}
             for row in reader:
                 if not row or all(not cell.strip() for cell in row):
                     continue  # blank line
@@ -134,7 +145,7 @@ def read_metrics(path):
         try:
             reader = csv.reader(f)
             header = _read_header(path, reader)
-            missing = [c for c in METRICS_COLUMNS if c not in header]
+            missing = [c for c in METRICS_REQUIRED if c not in header]
             if missing:
                 raise DataError(f"{path}: wrong header: missing column(s): {', '.join(missing)}")
             for row in reader:
@@ -146,9 +157,7 @@ def read_metrics(path):
                                     f"{len(header)} (as in the header)")
                 rec = {}
                 for name, cell in zip(header, row):
-                    if name in METRICS_TEXT_COLUMNS:
-                        rec[name] = cell.strip()
-                    elif name in METRICS_COLUMNS or name == "first_exit_time":
+                    if name in METRICS_NUMERIC:
                         if not cell.strip() and name != "t_end":
                             rec[name] = float("nan")  # metric not defined for this run
                             continue
@@ -158,7 +167,7 @@ def read_metrics(path):
                             raise DataError(f"{path}: line {line}, column '{name}': not a number: "
                                             f"{cell!r}") from None
                     else:
-                        rec[name] = cell.strip()  # extra column, kept as text
+                        rec[name] = cell.strip()  # text (scenario, controller, status, ...)
                 rec["_line"] = line
                 rows.append(rec)
         except csv.Error as e:
@@ -174,7 +183,9 @@ class Run:
     def __init__(self, path, scenario, controller):
         self.path = path
         self.scenario = scenario          # as in the file name (may contain the structure)
-        self.controller = controller      # 'stw' or 'vgstw'
+        self.controller = controller      # as in metrics.csv and the file name
+        self.name, self.color = KNOWN_CONTROLLERS.get(controller.lower(),
+                                                      (controller, OTHER_COLORS[0]))
         self.data = None
         self.metrics = None
         self.structure = None
@@ -183,22 +194,76 @@ class Run:
 
     @property
     def label(self):
-        lab = CONTROLLER_LABEL[self.controller]
         integ = (self.metrics or {}).get("integrator", "")
-        return f"{lab} ({integ})" if integ else lab
+        return f"{self.name} ({integ})" if integ else self.name
 
-    @property
-    def color(self):
-        return CONTROLLER_COLOR[self.controller]
+
+def assign_styles(runs):
+    """Labels and colours for any number of controllers, the same in every figure: stw and vgstw
+    keep STW (blue) and VGSTW (orange); the others are labelled by their name and take the next
+    colours in order of first appearance. Returns the plotting order {controller: rank}."""
+    seen = []
+    for r in runs:
+        if r.controller not in seen:
+            seen.append(r.controller)
+    known = [c for k in KNOWN_CONTROLLERS for c in seen if c.lower() == k]
+    order = known + [c for c in seen if c not in known]
+    colors = {}
+    others = 0
+    for c in order:
+        if c.lower() in KNOWN_CONTROLLERS:
+            colors[c] = KNOWN_CONTROLLERS[c.lower()][1]
+        else:
+            colors[c] = OTHER_COLORS[others % len(OTHER_COLORS)]
+            others += 1
+    for r in runs:
+        r.color = colors[r.controller]
+    return {c: i for i, c in enumerate(order)}
 
 
 def find_runs(directory):
+    """Without metrics.csv: every DIR/<scenario>_<controller>.csv (controller after the last _)."""
     runs = []
     for name in sorted(os.listdir(directory)):
         m = TRACE_NAME.match(name)
         path = os.path.join(directory, name)
-        if m and os.path.isfile(path):
-            runs.append(Run(path, m.group("scenario"), m.group("controller").lower()))
+        if m and name != "metrics.csv" and os.path.isfile(path):
+            runs.append(Run(path, m.group("scenario"), m.group("controller")))
+    return runs
+
+
+def runs_from_metrics(directory, metrics, metrics_path):
+    """One run per trace that metrics.csv names: row (scenario, controller) -> the file
+    DIR/<scenario>_<controller>.csv, or <scenario> joined with its `structure` (either order, by
+    _ - or .). A row whose trace is missing is a data error; a CSV in DIR that no row names is
+    reported and skipped."""
+    runs, by_path = [], {}
+    for rec in metrics:
+        controller = rec.get("controller", "")
+        scenario = rec.get("scenario", "")
+        if not controller or not scenario:
+            raise DataError(f"{metrics_path}: line {rec['_line']}: empty scenario or controller")
+        keys = [scenario] + sorted(_metrics_keys(rec) - {scenario})
+        names = [f"{k}_{controller}.csv" for k in keys]
+        found = [n for n in names if os.path.isfile(os.path.join(directory, n))]
+        if not found:
+            raise DataError(f"{metrics_path}: line {rec['_line']}: no trace for scenario "
+                            f"'{scenario}', controller '{controller}' (expected "
+                            f"{os.path.join(directory, names[0])})")
+        path = os.path.join(directory, found[0])
+        if path in by_path:
+            warn(f"{metrics_path}: lines {by_path[path].metrics['_line']} and {rec['_line']} "
+                 f"both name {found[0]}; using line {by_path[path].metrics['_line']}")
+            continue
+        run = Run(path, found[0][:-len(f"_{controller}.csv")], controller)
+        run.metrics = rec
+        by_path[path] = run
+        runs.append(run)
+    for name in sorted(os.listdir(directory)):
+        path = os.path.join(directory, name)
+        if (name.lower().endswith(".csv") and name != "metrics.csv" and path not in by_path
+                and os.path.isfile(path)):
+            warn(f"{os.path.join(directory, name)}: not named by {metrics_path}; skipped")
     return runs
 
 
@@ -215,7 +280,7 @@ def _metrics_keys(rec):
 
 def attach_metrics(runs, metrics, metrics_path):
     for run in runs:
-        matches = [r for r in metrics if r.get("controller", "").lower() == run.controller
+        matches = [r for r in metrics if r.get("controller", "") == run.controller
                    and run.scenario in _metrics_keys(r)]
         if len(matches) > 1:
             exact = [r for r in matches if r.get("scenario") == run.scenario]
@@ -310,14 +375,14 @@ def mark_exits(ax, runs, annotate=False):
         if not (xlo <= run.exit_time <= xhi):
             continue
         ax.axvline(run.exit_time, color=run.color, linestyle=":", linewidth=1.5,
-                   label=f"{CONTROLLER_LABEL[run.controller]} left envelope "
+                   label=f"{run.name} left envelope "
                          f"(t={run.exit_time:.3g} s)")
         if annotate:
             reason = run.exit_reason
             if len(reason) > 70:
                 reason = reason[:67] + "..."
             right_half = run.exit_time > 0.5 * (xlo + xhi)
-            ax.annotate(f"{CONTROLLER_LABEL[run.controller]}: {reason}",
+            ax.annotate(f"{run.name}: {reason}",
                         xy=(run.exit_time, 0.97 - 0.09 * k), xycoords=("data", "axes fraction"),
                         xytext=(-4 if right_half else 4, 0), textcoords="offset points",
                         va="top", ha="right" if right_half else "left", fontsize=8,
@@ -395,7 +460,7 @@ def plot_series(ax, runs, col, scale=1.0, ref=None, ref_label=None, mask_fn=None
                         break
             if same:
                 continue
-            lab = ref_label if not drawn else f"{ref_label} ({CONTROLLER_LABEL[run.controller]})"
+            lab = ref_label if not drawn else f"{ref_label} ({run.name})"
             ax.plot(t, r, color="black" if not drawn else run.color, linestyle="--",
                     linewidth=1.0, label=lab)
             drawn.append((t, r))
@@ -424,7 +489,7 @@ class FigureSet:
     def _title_base(self):
         base = {(r.metrics or {}).get("scenario") for r in self.runs} - {None, ""}
         name = base.pop() if len(base) == 1 else self.scenario
-        structures = {r.controller: r.structure for r in self.runs if r.structure}
+        structures = {r.name: r.structure for r in self.runs if r.structure}
         title = f"Scenario '{name}'"
         if structures:
             vals = set(structures.values())
@@ -432,7 +497,7 @@ class FigureSet:
                 title += f", structure '{vals.pop()}'"
             else:
                 title += ", structure " + ", ".join(
-                    f"{CONTROLLER_LABEL[c]}: '{s}'" for c, s in sorted(structures.items()))
+                    f"{c}: '{s}'" for c, s in sorted(structures.items()))
         if name != self.scenario:
             title += f" [{self.scenario}]"
         return title
@@ -475,7 +540,7 @@ class FigureSet:
             ended = [r for r in self.runs if float(np.nanmax(clean(r.data["t"]))) < start]
             for r in ended:
                 ax.text(0.01, 0.02 + 0.08 * self.runs.index(r),
-                        f"{CONTROLLER_LABEL[r.controller]}: trace ends before this window",
+                        f"{r.name}: trace ends before this window",
                         transform=ax.transAxes, fontsize=8, color=r.color)
 
     # ----------------------------------------------------------------------------------------------
@@ -551,7 +616,7 @@ class FigureSet:
                     continue
                 band = (run.metrics or {}).get(band_key, float("nan"))
                 if isinstance(band, float) and math.isfinite(band) and band > 0:
-                    lab = f"{CONTROLLER_LABEL[run.controller]} {band_key} = {band:.3g}"
+                    lab = f"{run.name} {band_key} = {band:.3g}"
                     ax_tail.axhline(band, color=run.color, linestyle="--", linewidth=0.8,
                                     label=lab)
                     if not use_log:
@@ -566,7 +631,7 @@ class FigureSet:
             d = clean(run.data[col])
             if np.any(np.nan_to_num(d) != 0):
                 ax.plot(clean(run.data["t"]), d, color=run.color, linewidth=0.8, alpha=0.6,
-                        linestyle=":", label=f"{label} ({CONTROLLER_LABEL[run.controller]})")
+                        linestyle=":", label=f"{label} ({run.name})")
 
     def commands(self):
         fig, ax = self.new(2, 2, "control commands (cf. paper Figs. 3, 6, 8b)")
@@ -621,7 +686,7 @@ class FigureSet:
                     idx = np.where(cand)[0]
                     i = int(idx[np.argmin(np.abs(t[idx] - run.exit_time))])
                     a.plot(x[i], z[i], "X", color=run.color, markersize=10, markeredgecolor="k",
-                           label=f"{CONTROLLER_LABEL[run.controller]} left envelope "
+                           label=f"{run.name} left envelope "
                                  f"(t={run.exit_time:.3g} s)")
         a.set_xlabel("x [m] (horizontal)")
         a.set_ylabel("z [m] (depth, positive down)")
@@ -646,10 +711,11 @@ def make_parser():
     p = _Parser(
         prog=PROG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
-        description="Plot the CSV traces written by aug_sim: for every scenario, STW and "
-                    "VGSTW\n(whichever are present) overlaid, one multi-panel figure per topic.",
-        epilog="Input: DIR/<scenario>_<controller>.csv (controller stw or vgstw) and "
-               "DIR/metrics.csv.\n"
+        description="Plot the CSV traces written by aug_sim: for every scenario, every "
+                    "controller\nin metrics.csv overlaid, one multi-panel figure per topic.",
+        epilog="Input: DIR/metrics.csv, whose rows (scenario, controller) name the traces\n"
+               "DIR/<scenario>_<controller>.csv (with --no-metrics: every such file, the "
+               "controller\nafter the last '_'). Columns are found by name in the headers.\n"
                "Output, per scenario: <scenario>_pitch_buoyancy, _commands, _sliding, _internal "
                "and\n_glide_path, with the chosen extension. Runs that left the envelope "
                "(metrics.csv status\nnot 'ok', or a finite first_exit_time) are marked with a "
@@ -685,10 +751,21 @@ def run(argv):
     if args.dpi <= 0:
         raise UsageError("--dpi must be positive")
 
-    runs = find_runs(directory)
-    if not runs:
-        raise DataError(f"{directory}: no traces (expected files named <scenario>_stw.csv or "
-                        f"<scenario>_vgstw.csv)")
+    metrics_path = os.path.join(directory, "metrics.csv")
+    if os.path.exists(metrics_path):
+        runs = runs_from_metrics(directory, read_metrics(metrics_path), metrics_path)
+        if not runs:
+            raise DataError(f"{metrics_path}: no runs listed, so no traces (one row per trace "
+                            f"<scenario>_<controller>.csv expected)")
+    else:
+        runs = find_runs(directory)
+        if not runs:
+            raise DataError(f"{directory}: no traces (expected metrics.csv and files named "
+                            f"<scenario>_<controller>.csv)")
+        if not args.no_metrics:
+            raise DataError(f"{metrics_path}: missing (aug_sim writes it next to the traces and "
+                            f"it names them; use --no-metrics to plot every "
+                            f"<scenario>_<controller>.csv without it)")
     scenarios = sorted({r.scenario for r in runs})
     if args.scenario:
         unknown = [s for s in args.scenario if s not in scenarios]
@@ -708,22 +785,12 @@ def run(argv):
               f"install python3-matplotlib: scripts/install-deps.sh --plots", file=sys.stderr)
         return 3
 
-    metrics_path = os.path.join(directory, "metrics.csv")
-    if os.path.exists(metrics_path):
-        metrics = read_metrics(metrics_path)
-    elif args.no_metrics:
-        metrics = None
-    else:
-        raise DataError(f"{metrics_path}: missing (aug_sim writes it next to the traces; use "
-                        f"--no-metrics to plot without it)")
-
     for r in runs:
         r.data = read_trace(r.path)
-    if metrics is not None:
-        attach_metrics(runs, metrics, metrics_path)
     for r in runs:
         r.structure = infer_structure(r)
         infer_exit(r)
+    order = assign_styles(runs)
 
     out_dir = args.out or os.path.join(directory, "figures")
     try:
@@ -731,7 +798,6 @@ def run(argv):
     except OSError as e:
         raise DataError(f"{out_dir}: cannot create the figure folder: {e.strerror or e}") from None
 
-    order = {c: i for i, c in enumerate(CONTROLLERS)}
     for sc in scenarios:
         sruns = sorted((r for r in runs if r.scenario == sc), key=lambda r: order[r.controller])
         figs = FigureSet(plt, sc, sruns, out_dir, args.format, args.dpi, args.tail_fraction, 0.1)

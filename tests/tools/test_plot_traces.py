@@ -215,6 +215,98 @@ class PlotTracesTest(unittest.TestCase):
         plt.close(fig)
         plt.close(fig2)
 
+    def test_third_controller_and_extra_column(self):
+        """A controller other than stw/vgstw (gstw) is found through metrics.csv and plotted with
+        its own name and colour; its trace has its columns in another order plus an extra text
+        column, and lacks columns the figures do not use."""
+        d = make_dir(self.tmp, "nominal")
+        keep = [c for c in HEADER if c not in ("omega2", "z2")]  # not plotted: not required
+        header = ["note"] + list(reversed(keep))
+        rows = [["gstw run"] + [r[HEADER.index(c)] for c in reversed(keep)]
+                for r in synthetic_rows(150, chatter=1e-4)]
+        write_csv(os.path.join(d, "nominal_gstw.csv"), header, rows)
+        with open(os.path.join(d, "metrics.csv"), "a", newline="") as f:
+            csv.writer(f).writerow(metrics_row("nominal", "gstw", "ok", 14.9))
+        rc, out, err = run_tool(d)
+        self.assertEqual(rc, 0, err)
+        self.assertNotIn("warning", err)
+        for t in TOPICS:
+            self.assertValidPng(os.path.join(d, "figures", f"nominal_{t}.png"))
+
+        mod = load_tool_module()
+        runs = mod.runs_from_metrics(d, mod.read_metrics(os.path.join(d, "metrics.csv")),
+                                     "metrics.csv")
+        self.assertEqual([(r.scenario, r.controller) for r in runs],
+                         [("nominal", "stw"), ("nominal", "vgstw"), ("nominal", "gstw")])
+        for r in runs:
+            r.data = mod.read_trace(r.path)
+            mod.infer_exit(r)
+        gstw = runs[2]
+        self.assertEqual(len(gstw.data["t"]), 150)
+        self.assertEqual(gstw.data["theta"][5], float(rows[5][header.index("theta")]))
+        self.assertNotIn("note", gstw.data)
+        order = mod.assign_styles(runs)
+        self.assertEqual(order, {"stw": 0, "vgstw": 1, "gstw": 2})
+        self.assertEqual([r.name for r in runs], ["STW", "VGSTW", "gstw"])
+        self.assertEqual([r.label for r in runs], ["STW (rk4)", "VGSTW (rk4)", "gstw (rk4)"])
+        self.assertEqual(len({r.color for r in runs}), 3)
+        self.assertEqual(runs[0].color, "tab:blue")
+        self.assertEqual(runs[1].color, "tab:orange")
+
+        # Every controller is in the legend of every figure.
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        seen = []  # the legend labels of each figure saved
+        collect = mod.collect_legend
+
+        def recording(axes):
+            handles, labels = collect(axes)
+            seen.append(labels)
+            return handles, labels
+
+        mod.collect_legend = recording
+        try:
+            figs = mod.FigureSet(plt, "nominal", runs, os.path.join(self.tmp, "figs"), "png", 50,
+                                 0.25, 0.1)
+            os.makedirs(os.path.join(self.tmp, "figs"))
+            for t in TOPICS:
+                getattr(figs, t)()
+        finally:
+            mod.collect_legend = collect
+        self.assertEqual(len(seen), len(TOPICS))
+        for labels in seen:
+            for lab in ("STW (rk4)", "VGSTW (rk4)", "gstw (rk4)"):
+                self.assertIn(lab, labels)
+
+        # A column the plots need, missing from the third trace: named in the error.
+        i = header.index("xi")
+        write_csv(os.path.join(d, "nominal_gstw.csv"), header[:i] + header[i + 1:],
+                  [r[:i] + r[i + 1:] for r in rows])
+        rc, out, err = run_tool(d)
+        self.assertCleanError(rc, err, 1, "nominal_gstw.csv", "missing column", "xi")
+
+    def test_traces_come_from_metrics(self):
+        d = make_dir(self.tmp, "nominal")
+        # A trace metrics.csv does not name is reported, not silently plotted or dropped.
+        write_csv(os.path.join(d, "other_pid.csv"), HEADER, synthetic_rows(20))
+        rc, out, err = run_tool(d)
+        self.assertEqual(rc, 0, err)
+        self.assertIn("other_pid.csv: not named by", err)
+        self.assertFalse(any("other" in l for l in out.splitlines()))
+        # A run metrics.csv lists whose trace is missing is an error naming the file.
+        with open(os.path.join(d, "metrics.csv"), "a", newline="") as f:
+            csv.writer(f).writerow(metrics_row("nominal", "gstw", "ok", 14.9))
+        rc, out, err = run_tool(d)
+        self.assertCleanError(rc, err, 1, "metrics.csv", "line 4", "gstw", "nominal_gstw.csv")
+        # Without metrics.csv every <scenario>_<controller>.csv is a run (controller after the
+        # last '_'), whatever the controller's name.
+        os.remove(os.path.join(d, "metrics.csv"))
+        rc, out, err = run_tool(d, "--no-metrics")
+        self.assertEqual(rc, 0, err)
+        for sc in ("nominal", "other"):
+            self.assertValidPng(os.path.join(d, "figures", f"{sc}_sliding.png"))
+
     def test_help(self):
         rc, out, err = run_tool("--help")
         self.assertEqual(rc, 0, err)
