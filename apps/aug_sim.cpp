@@ -196,6 +196,12 @@ int main(int argc, char** argv) {
       ->check(names_of<sim::Mode>());
   app.add_option("--integrator", integrator, "plant integrator: rk4 or cvode (default: the file's)")
       ->check(names_of<sim::Integrator>());
+  std::string pitch_reference;
+  app.add_option("--pitch-reference", pitch_reference,
+                 "shaped (theta_d ramps smoothly to the reference trim's pitch; the [reference] "
+                 "shaping keys) or step (the paper's step at t = 0); default: the file's "
+                 "'shaping', shaped when absent")
+      ->check(CLI::IsMember({"shaped", "step"}));
   app.add_option("--sample-time", sample_time, "control sample time Ts [s] (default: the file's)");
   app.add_option("--duration", duration, "simulated time [s] (default: the file's)");
   app.add_option("--out", out_dir, "output folder DIR")->capture_default_str();
@@ -257,6 +263,7 @@ int main(int argc, char** argv) {
       sim::Scenario sc = apps::read_scenario_file(*path);
       if (!mode.empty()) sc.loop.mode = *sim::parse_name<sim::Mode>(mode);
       if (!integrator.empty()) sc.integrator = *sim::parse_name<sim::Integrator>(integrator);
+      if (!pitch_reference.empty()) sc.shape_pitch = pitch_reference == "shaped";
       if (sample_time) sc.loop.sample_time = *sample_time;
       if (duration) sc.loop.duration = *duration;
       sc.loop.continue_past_envelope = continue_past;

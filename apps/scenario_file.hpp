@@ -215,6 +215,7 @@ inline control::Algorithm read_kind(Section& s) {
 struct Actuators {
   double r_p1_max = 0.1, r_p1_dot_max = 0.05, w1_max = 4.0, u_b_max = 0.025;
   double m_b_min = 0.0, m_b_max = 2.0;
+  double saturation_time = 5.0;  ///< [s] at a limit before the run is flagged saturated
 };
 
 /// [controllers.<name>]: the paper's single-loop law, exactly as designed (no actuator limits).
@@ -259,6 +260,7 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
   p.r_p1_max = sim::kCommandRailFraction * a.r_p1_max;
   p.filter.rate_max = a.r_p1_dot_max;
   p.w1_max = a.w1_max;
+  p.saturation_time = a.saturation_time;
   p.nominal = nominal;
   p.outer = read_algorithm(s.section("outer"), kind, disc);
   p.inner = read_algorithm(s.section("inner"), kind, disc);
@@ -434,6 +436,7 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     act.u_b_max = a.positive("u_b_max", act.u_b_max);
     act.m_b_min = a.number("m_b_min", act.m_b_min);
     act.m_b_max = a.positive("m_b_max", act.m_b_max);
+    act.saturation_time = a.positive("saturation_time", act.saturation_time);
     if (!(act.m_b_min < act.m_b_max)) a.fail("m_b_max", "must exceed m_b_min");
     a.done();
   }

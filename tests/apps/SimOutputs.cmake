@@ -2,7 +2,7 @@
 # End-to-end checks of what aug_sim writes: the files, their header and rows, the exit code,
 # determinism, nothing written when the output folder is refused, no leftover *.partial files.
 
-set(header "t,theta,omega2,v1,v3,r_p1,r_p1_dot,m_b,x,z,m_em,alpha,xi,V,theta_ref,m_em_ref,w1,u_b,delta1,delta2,s1,s2,z1,z2")
+set(header "t,theta,omega2,v1,v3,r_p1,r_p1_dot,m_b,x,z,m_em,alpha,xi,V,theta_ref,m_em_ref,theta_target,w1,u_b,delta1,delta2,s1,s2,z1,z2,s_m,saturated")
 
 function(fail)
   string(JOIN "" msg ${ARGN})
@@ -44,8 +44,10 @@ function(expect_trace file)
   list(GET lines 1 row)
   string(REGEX MATCHALL "," commas "${row}")
   list(LENGTH commas nc)
-  if(NOT nc EQUAL 23)
-    fail("${file}: first row has ${nc} commas, expected 23: ${row}")
+  string(REGEX MATCHALL "," header_commas "${header}")
+  list(LENGTH header_commas nh)
+  if(NOT nc EQUAL nh)
+    fail("${file}: first row has ${nc} commas, expected ${nh} (as the header): ${row}")
   endif()
   if(NOT row MATCHES "^0,")
     fail("${file}: first row does not start at t = 0: ${row}")
@@ -62,7 +64,7 @@ function(expect_metrics file)
     fail("${file}: ${n} lines, expected ${want}:\n${lines}")
   endif()
   list(GET lines 0 head)
-  if(NOT head MATCHES "^scenario,.*controller,.*status,t_end,first_exit_time,")
+  if(NOT head MATCHES "^scenario,.*controller,.*status,reference,t_end,first_exit_time,")
     fail("${file}: header ${head}")
   endif()
   set(i 1)
@@ -91,8 +93,9 @@ file(MAKE_DIRECTORY ${WORK})
 set(traces nominal_stw.csv nominal_vgstw.csv)
 
 if(CASE STREQUAL "outputs")
-  # The paper's single loop leaves the envelope early: exit 1, but every file is written.
-  run_sim(1 out err --scenario nominal --structure paper --out ${WORK}/paper1)
+  # The paper's single loop with the paper's step leaves the envelope early: exit 1, but every
+  # file is written.
+  run_sim(1 out err --scenario nominal --structure paper --pitch-reference step --out ${WORK}/paper1)
   expect_files(${WORK}/paper1 ${traces} metrics.csv)
   foreach(t ${traces})
     expect_trace(${WORK}/paper1/${t})
@@ -103,7 +106,7 @@ if(CASE STREQUAL "outputs")
   if(NOT out MATCHES "envelope")
     fail("the summary table does not report the envelope exit:\n${out}")
   endif()
-  run_sim(1 out err --scenario nominal --structure paper --out ${WORK}/paper2)
+  run_sim(1 out err --scenario nominal --structure paper --pitch-reference step --out ${WORK}/paper2)
   expect_files(${WORK}/paper2 ${traces} metrics.csv)
   expect_same_folders(${WORK}/paper1 ${WORK}/paper2)
 
@@ -113,8 +116,8 @@ if(CASE STREQUAL "outputs")
   foreach(t ${traces})
     expect_trace(${WORK}/cascade1/${t})
   endforeach()
-  expect_metrics(${WORK}/cascade1/metrics.csv "^nominal,cascade,stw,rk4,sampled,ok,3,nan,"
-                 "^nominal,cascade,vgstw,rk4,sampled,ok,3,nan,")
+  expect_metrics(${WORK}/cascade1/metrics.csv "^nominal,cascade,stw,rk4,sampled,ok,given,3,nan,"
+                 "^nominal,cascade,vgstw,rk4,sampled,ok,given,3,nan,")
   run_sim(0 out err --scenario nominal --duration 3 --out ${WORK}/cascade2)
   expect_same_folders(${WORK}/cascade1 ${WORK}/cascade2)
 
@@ -155,7 +158,7 @@ elseif(CASE STREQUAL "rename_fails")
   # A trace whose final name is taken by a folder: the run fails (exit 1) with a message and
   # leaves no *.partial file behind.
   file(MAKE_DIRECTORY ${WORK}/out/nominal_stw.csv)
-  run_sim(1 out err --scenario nominal --structure paper --out ${WORK}/out)
+  run_sim(1 out err --scenario nominal --structure paper --pitch-reference step --out ${WORK}/out)
   if(NOT err MATCHES "nominal_stw.csv")
     fail("stderr does not name the file:\n${err}")
   endif()

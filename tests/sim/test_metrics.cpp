@@ -26,6 +26,7 @@ std::vector<TraceRow> exponential_trace() {
     r.t = k / 1000.0;
     r.x[state::theta] = 1.0 - std::exp(-r.t);
     r.theta_ref = 1.0;
+    r.theta_target = 1.0;
     r.m_em = 0.5 * std::exp(-r.t / 2);
     r.m_em_ref = 0.0;
     r.w1 = (k % 2 == 0) ? 1.0 : -1.0;
@@ -90,7 +91,48 @@ TEST_CASE("metrics: settling is the last entry into the band", "[sim][metrics]")
   const Metrics never = compute_metrics(tr);
   CHECK(std::isnan(never.theta_settling_time));
   CHECK(std::isnan(never.s1_band));
-  CHECK(std::isnan(never.s2_band));
+  CHECK(std::isnan(never.mass_travel_rate));
+  // s2 belongs to the buoyancy loop, settled from t = 0 here (no error): its band is measured.
+  CHECK(never.s2_band == 0.0);
+}
+
+TEST_CASE("metrics: the band is never narrower than the absolute tolerance", "[sim][metrics]") {
+  // A 0.5 deg step (2 % = 0.01 deg) with a +-0.05 deg residual oscillation: inside the 0.1 deg
+  // floor from 1 s on, so it settles; without the floor it never would.
+  constexpr double deg = 3.14159265358979323846 / 180.0;
+  std::vector<TraceRow> tr;
+  for (int k = 0; k <= 3000; ++k) {
+    TraceRow r;
+    r.t = k / 100.0;
+    r.theta_target = r.theta_ref = 0.5 * deg;
+    r.x[state::theta] = r.t < 1 ? 0.0 : 0.5 * deg + 0.05 * deg * std::sin(5 * r.t);
+    r.x[state::r_p1] = 0.001 * std::sin(r.t);  // travels 4 mm per 2 pi s
+    tr.push_back(r);
+  }
+  const Metrics m = compute_metrics(tr);
+  CHECK(m.theta_settling_time == Approx(1.0).margin(1e-9));
+  aug::sim::SettlingTolerance strict;
+  strict.theta = 0;
+  CHECK(std::isnan(compute_metrics(tr, strict).theta_settling_time));
+  // Travel over the steady window (the last 20 s: 10..30 s) per minute: 1 mm x the integral of
+  // |cos t| over [10, 30] (18.6682), / 20 s x 60 s.
+  CHECK(m.mass_travel_rate == Approx(0.0374038).epsilon(1e-4));
+}
+
+TEST_CASE("metrics: a run cut short reports no settling", "[sim][metrics]") {
+  aug::sim::MetricsAccumulator acc(100, 1.0);
+  for (int k = 0; k <= 100; ++k) {
+    TraceRow r;
+    r.t = k / 100.0;
+    r.theta_target = r.theta_ref = 1.0;
+    r.x[state::theta] = 1.0;
+    r.alpha = k == 50 ? -0.3 : 0.1;
+    acc.add(r);
+  }
+  CHECK(acc.result(true).theta_settling_time == 0.0);
+  CHECK(std::isnan(acc.result(false).theta_settling_time));
+  CHECK(std::isnan(acc.result(false).s1_band));
+  CHECK(acc.result(false).alpha_peak == 0.3);
 }
 
 TEST_CASE("metrics: an empty trace has no numbers", "[sim][metrics]") {

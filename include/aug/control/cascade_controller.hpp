@@ -38,6 +38,9 @@ struct CascadeParams {
   AlgorithmParams<Scalar> inner{};       ///< on s_r; output in m/s^2
   Scalar w1_max = std::numeric_limits<Scalar>::infinity();  ///< |w1| [m/s^2]
   BuoyancyControllerParams<Scalar> buoyancy{};
+  /// An actuator (the mass command at the rail, w1, the pump rate or the tank) held at its limit
+  /// longer than this raises ControlSample::saturated [s] (infinity: never).
+  Scalar saturation_time = Scalar(5);
   GliderParameters<Scalar> nominal{};  ///< the controller's own model copy
 
   Status validate() const noexcept {
@@ -53,6 +56,9 @@ struct CascadeParams {
       return Error{"r_p1_max", "rail must be positive and finite", static_cast<double>(r_p1_max)};
     if (!(w1_max > Scalar(0)))
       return Error{"w1_max", "must be > 0 (infinity for no limit)", static_cast<double>(w1_max)};
+    if (!(saturation_time > Scalar(0)))
+      return Error{"saturation_time", "must be > 0 (infinity: never)",
+                   static_cast<double>(saturation_time)};
     Status st = nominal.validate();
     if (st) st = outer.validate();
     if (st) st = filter.validate();
@@ -117,6 +123,8 @@ class CascadeController {
     out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
     out.s1 = o.s1;
     out.s2 = buoyancy_.last().s2;
+    out.s_m = in.s_r;
+    out.saturated = track_saturation(dt);
     out.held = buoyancy_.held();  // the buoyancy loop may refuse on its own (non-finite result)
     out.fault = fault();
     last_u_ = out.u;
@@ -149,6 +157,8 @@ class CascadeController {
     out.u << in.u_eq + di.v, b.u_b;
     out.s1 = o.s1;
     out.s2 = b.s2;
+    out.s_m = in.s_r;
+    out.saturated = saturated_;
     out.held = !(dv.valid && di.valid && b.valid);
     y_dot << dv.z_dot, b.z_dot, di.z_dot, fs.r_dot, filter_.acceleration(fs, r_c),
         xi_rate(o, r_c, in.u_eq, y[5]);
@@ -194,6 +204,9 @@ class CascadeController {
     fault_ = false;
     last_u_.setZero();
     last_r_c_ = Scalar(0);
+    for (Scalar& t : at_limit_)
+      t = Scalar(0);
+    saturated_ = false;
   }
 
  private:
@@ -271,6 +284,19 @@ class CascadeController {
            is_finite(r.buoyancy.m_b_d_dot);
   }
 
+  // Time each actuator has spent at its limit (outer: the rail, inner: w1, buoyancy: pump or
+  // tank); saturated_ once any exceeds saturation_time (sticky until reset()).
+  bool track_saturation(Scalar dt) noexcept {
+    const bool at[3] = {outer_.algorithm().state().saturation() != Saturation::none,
+                        inner_.algorithm().state().saturation() != Saturation::none,
+                        buoyancy_.algorithm().state().saturation() != Saturation::none};
+    for (int i = 0; i < 3; ++i) {
+      at_limit_[i] = at[i] ? at_limit_[i] + dt : Scalar(0);
+      if (at_limit_[i] > p_.saturation_time) saturated_ = true;
+    }
+    return saturated_;
+  }
+
   Params p_{};
   GliderModel<Scalar> model_{};
   detail::SlidingChannel<Scalar> outer_{}, inner_{};
@@ -280,6 +306,8 @@ class CascadeController {
   Scalar xi_{};
   GliderInput<Scalar> last_u_ = GliderInput<Scalar>::Zero();
   Scalar last_r_c_{};
+  Scalar at_limit_[3] = {};
+  bool saturated_ = false;
   bool started_ = false;
   bool fault_ = false;
 };

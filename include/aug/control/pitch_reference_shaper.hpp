@@ -21,7 +21,7 @@ template <class Scalar>
 struct PitchReferenceShaperParams {
   // Defaults (docs/cascade.md, measured with the designed cascade, hydrodynamics x0.7..1.3):
   // alpha <= 7.7 deg on -25 -> +25 deg and <= 11.2 deg on +-40 deg reversals.
-  Scalar omega = Scalar(1);         ///< bandwidth of the linear part [rad/s]
+  Scalar omega = Scalar(1);  ///< bandwidth of the linear part [rad/s]
   Scalar rate_max = Scalar(8 * 3.14159265358979323846 / 180);   ///< |theta_d_dot| [rad/s]
   Scalar accel_max = Scalar(4 * 3.14159265358979323846 / 180);  ///< |theta_d_ddot| [rad/s^2]
 

@@ -57,7 +57,9 @@ struct LoopOptions {
   }
 };
 
-enum class RunStatus { ok, envelope, solver };
+/// ok: completed; envelope: left the model's valid region; solver: the integrator failed;
+/// saturated: completed, but an actuator sat at its limit too long (out of authority).
+enum class RunStatus { ok, envelope, solver, saturated };
 
 struct RunResult {
   RunStatus status = RunStatus::ok;

@@ -21,14 +21,16 @@ struct Metrics {
   double theta_sse = nan;            ///< [rad] mean |theta - theta_target| over the last 10 s
   double m_em_settling_time = nan;   ///< [s] same for the net buoyancy
   double m_em_sse = nan;             ///< [kg]
-  double s1_band = nan;              ///< [rad/s] max |s1| after the pitch has settled
-  double s_m_band = nan;             ///< [m/s] max |inner mass surface| after the pitch settled
-  double s2_band = nan;              ///< [kg] max |s2| after the net buoyancy has settled
+  // Bands and rates: over the steady window, the last steady_window (20) s of a completed run,
+  // from the loop's settling time if that is later.
+  double s1_band = nan;              ///< [rad/s] max |s1|
+  double s_m_band = nan;             ///< [m/s] max |inner mass surface|
+  double s2_band = nan;              ///< [kg] max |s2|
   double iae_theta = 0;              ///< [rad s] integral of |theta - theta_target|
   double w1_total_variation = 0;     ///< [m/s^2] sum |w1_k - w1_(k-1)|: the chattering measure
   double u_b_total_variation = 0;    ///< [kg/s]
-  double mass_travel_rate = nan;     ///< [m/min] moving-mass travel per minute after settling
-  double ballast_pumped_rate = nan;  ///< [kg/min] ballast moved per minute after settling
+  double mass_travel_rate = nan;     ///< [m/min] moving-mass travel per minute
+  double ballast_pumped_rate = nan;  ///< [kg/min] ballast moved per minute
   double alpha_peak = 0;             ///< [rad] max |alpha| over the run
   double saturated_time = nan;       ///< [s] first time an actuator sat at a limit too long
 };
@@ -75,14 +77,20 @@ class MetricsAccumulator {
  public:
   static constexpr double tail_window = 10.0;  ///< [s] of the steady-state errors
 
-  /// `window_rows`: the most rows the last tail_window seconds can hold (the buffer's size).
-  explicit MetricsAccumulator(std::size_t window_rows, SettlingTolerance tol = {})
-      : theta_(tol.theta), m_em_(tol.m_em), tail_(window_rows > 0 ? window_rows : 1) {}
+  static constexpr double steady_window = 20.0;  ///< [s] of the steady-state bands and rates
 
-  /// For rows every `sample_time` seconds.
-  static MetricsAccumulator for_sample_time(double sample_time, SettlingTolerance tol = {}) {
-    return MetricsAccumulator(
-        std::size_t(std::min(1e9, std::ceil(tail_window / sample_time))) + 2, tol);
+  /// `window_rows`: the most rows the last tail_window seconds can hold (the buffer's size);
+  /// `t_end`: the run's planned end [s] (the steady window is its last steady_window seconds).
+  MetricsAccumulator(std::size_t window_rows, double t_end, SettlingTolerance tol = {})
+      : theta_(tol.theta),
+        m_em_(tol.m_em),
+        steady_from_(t_end - steady_window),
+        tail_(window_rows > 0 ? window_rows : 1) {}
+
+  /// For rows every `sample_time` seconds up to `t_end`.
+  static MetricsAccumulator for_run(double sample_time, double t_end, SettlingTolerance tol = {}) {
+    return MetricsAccumulator(std::size_t(std::min(1e9, std::ceil(tail_window / sample_time))) + 2,
+                              t_end, tol);
   }
 
   void add(const TraceRow& r) {
@@ -90,22 +98,24 @@ class MetricsAccumulator {
     const double e_m_em = std::abs(r.m_em - r.m_em_ref);
     theta_.add(r.t, e_theta);
     m_em_.add(r.t, e_m_em);
-    if (theta_.just_entered()) pitch_.restart(r.t);
-    if (m_em_.just_entered()) buoyancy_.restart(r.t);
+    // Steady-state bands and rates: rows of the steady window since the loop last settled.
+    if (theta_.just_entered() || (theta_.inside() && crossing(r.t))) pitch_.restart(r.t);
+    if (m_em_.just_entered() || (m_em_.inside() && crossing(r.t))) buoyancy_.restart(r.t);
+    const bool steady = r.t >= steady_from_;
     if (rows_ > 0) {
       m_.iae_theta += 0.5 * (e_theta_prev_ + e_theta) * (r.t - prev_.t);
       m_.w1_total_variation += std::abs(r.w1 - prev_.w1);
       m_.u_b_total_variation += std::abs(r.u_b - prev_.u_b);
-      if (theta_.inside() && !theta_.just_entered())
+      if (steady && theta_.inside() && r.t > pitch_.t0)
         pitch_.travel += std::abs(r.x[state::r_p1] - prev_.x[state::r_p1]);
-      if (m_em_.inside() && !m_em_.just_entered())
+      if (steady && m_em_.inside() && r.t > buoyancy_.t0)
         buoyancy_.travel += std::abs(r.x[state::m_b] - prev_.x[state::m_b]);
     }
-    if (theta_.inside()) {
+    if (steady && theta_.inside()) {
       pitch_.band = std::max(pitch_.band, std::abs(r.s1));
       pitch_.band2 = std::max(pitch_.band2, std::abs(r.s_m));
     }
-    if (m_em_.inside()) buoyancy_.band = std::max(buoyancy_.band, std::abs(r.s2));
+    if (steady && m_em_.inside()) buoyancy_.band = std::max(buoyancy_.band, std::abs(r.s2));
     m_.alpha_peak = std::max(m_.alpha_peak, std::abs(r.alpha));
     if (r.saturated != 0 && !std::isfinite(m_.saturated_time)) m_.saturated_time = r.t;
     e_theta_prev_ = e_theta;
@@ -154,11 +164,15 @@ class MetricsAccumulator {
   }
 
  private:
+  // The first row of the steady window: a settled loop's counts start again there.
+  bool crossing(double t) const noexcept { return t >= steady_from_ && prev_.t < steady_from_; }
+
   struct Tail {
     double t, theta, m_em;
   };
   Metrics m_{};
   detail::SettlingTracker theta_, m_em_;
+  double steady_from_ = 0;
   detail::SinceSettled pitch_{}, buoyancy_{};
   double e_theta_prev_ = 0;
   TraceRow prev_{};
@@ -170,7 +184,7 @@ class MetricsAccumulator {
 /// Metrics of a stored trace (rows in time order) of a completed run.
 inline Metrics compute_metrics(const std::vector<TraceRow>& tr, SettlingTolerance tol = {}) {
   if (tr.empty()) return Metrics{};
-  MetricsAccumulator acc(tr.size(), tol);
+  MetricsAccumulator acc(tr.size(), tr.back().t, tol);
   for (const auto& r : tr)
     acc.add(r);
   return acc.result();
@@ -193,17 +207,19 @@ struct Columns<Metrics> {
       {"m_em_settling_time", "s", "entry into the net-buoyancy band for good (completed runs)",
        &Metrics::m_em_settling_time},
       {"m_em_sse", "kg", "mean |m_em - m_em_ref| over the last 10 s", &Metrics::m_em_sse},
-      {"s1_band", "rad/s", "max |s1| after the pitch has settled", &Metrics::s1_band},
-      {"s_m_band", "m/s", "max |inner mass surface| after the pitch has settled (cascade)",
+      {"s1_band", "rad/s", "max |s1| in the steady window (last 20 s, once the pitch settled)",
+       &Metrics::s1_band},
+      {"s_m_band", "m/s", "max |inner mass surface| in the steady window (cascade)",
        &Metrics::s_m_band},
-      {"s2_band", "kg", "max |s2| after the net buoyancy has settled", &Metrics::s2_band},
+      {"s2_band", "kg", "max |s2| in the last 20 s, once the net buoyancy settled",
+       &Metrics::s2_band},
       {"iae_theta", "rad s", "integral of |theta - theta_target|", &Metrics::iae_theta},
       {"w1_total_variation", "m/s^2", "sum of |w1_k - w1_(k-1)|: chattering",
        &Metrics::w1_total_variation},
       {"u_b_total_variation", "kg/s", "sum of |u_b_k - u_b_(k-1)|", &Metrics::u_b_total_variation},
-      {"mass_travel_rate", "m/min", "moving-mass travel per minute after the pitch settled",
+      {"mass_travel_rate", "m/min", "moving-mass travel per minute in the steady window",
        &Metrics::mass_travel_rate},
-      {"ballast_pumped_rate", "kg/min", "ballast moved per minute after the net buoyancy settled",
+      {"ballast_pumped_rate", "kg/min", "ballast moved per minute in the last 20 s, once settled",
        &Metrics::ballast_pumped_rate},
       {"alpha_peak", "rad", "max |alpha| over the run", &Metrics::alpha_peak},
       {"saturated_time", "s", "first time an actuator sat at its limit longer than allowed",

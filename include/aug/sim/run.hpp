@@ -3,11 +3,13 @@
 // named controller of a scenario. aug_sim, the tests, the benchmarks and the no-allocation test
 // all fly scenarios through run(). Needs SUNDIALS (target aug::cvode) for the CVODE integrator.
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
-#include "aug/core/error_message.hpp"
 #include "aug/control/pitch_reference_shaper.hpp"
+#include "aug/core/error_message.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/cvode_plant_integrator.hpp"
 #include "aug/sim/glider_plant.hpp"
@@ -50,7 +52,8 @@ const Spec& find_spec(const std::vector<Spec>& specs, const std::string& name) {
 template <class Loop, class Refs, class Record>
 RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const Manoeuvre& m,
                Refs& refs, Record& record) {
-  MetricsAccumulator metrics = MetricsAccumulator::for_sample_time(o.sample_time);
+  const double t_end = std::floor(o.duration / o.sample_time + 1e-9) * o.sample_time;
+  MetricsAccumulator metrics = MetricsAccumulator::for_run(o.sample_time, t_end);
   const double theta_target = m.ref.pitch.theta_d;
   auto rec = [&](TraceRow r) {
     r.theta_target = theta_target;
@@ -66,14 +69,20 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
     out.result = simulate(sc.plant, loop, m.x0, refs, o, Rk4PlantIntegrator{o.rk4_substeps}, rec);
   }
   out.metrics = metrics.result(out.result.status == RunStatus::ok);
+  if (out.result.status == RunStatus::ok && std::isfinite(out.metrics.saturated_time)) {
+    out.result.status = RunStatus::saturated;
+    std::snprintf(out.result.reason, sizeof out.result.reason,
+                  "saturated: an actuator at its limit for longer than the allowed time, flagged "
+                  "at t=%.6g s",
+                  out.metrics.saturated_time);
+  }
   return out;
 }
 
 /// The references of a run: the reference trim from t = 0, its pitch shaped from the initial
 /// trim's (aug/control/pitch_reference_shaper.hpp) unless the scenario asks for the step.
 template <class Loop, class Record>
-RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o,
-                      Record& record) {
+RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, Record& record) {
   const Manoeuvre m = manoeuvre(sc);
   if (!sc.shape_pitch) {
     const control::GliderReference<double> step = m.ref;

@@ -44,9 +44,9 @@ struct CascadeSpec {
 struct Scenario {
   std::string name;
   std::string description;
-  GlideSpec initial{};               ///< the run starts in this trim
-  GlideSpec reference{};             ///< references (theta_d, m_b_d) of this trim from t = 0
-  bool reference_clipped = false;    ///< the asked-for trim was beyond reach: the nearest is flown
+  GlideSpec initial{};             ///< the run starts in this trim
+  GlideSpec reference{};           ///< references (theta_d, m_b_d) of this trim from t = 0
+  bool reference_clipped = false;  ///< the asked-for trim was beyond reach: the nearest is flown
   /// theta_d(t) shaped from the initial to the reference pitch (else a step at t = 0).
   bool shape_pitch = true;
   control::PitchReferenceShaperParams<double> shaping{};

@@ -15,7 +15,7 @@ struct TraceRow {
   double m_em = 0, alpha = 0, xi = 0, V = 0;            ///< derived outputs [kg, rad, rad, m/s]
   double theta_ref = 0, m_em_ref = 0;                   ///< references [rad, kg]
   double theta_target = 0;  ///< the pitch of the reference trim, where theta_ref is shaped to [rad]
-  double w1 = 0, u_b = 0;         ///< controller commands, held until the next row [m/s^2, kg/s]
+  double w1 = 0, u_b = 0;   ///< controller commands, held until the next row [m/s^2, kg/s]
   double delta1 = 0, delta2 = 0;  ///< disturbances added to w1, u_b at t [m/s^2, kg/s]
   double s1 = 0, s2 = 0;          ///< sliding variables [rad/s, kg]
   double z1 = 0, z2 = 0;          ///< super-twisting integrals of the pitch and buoyancy loops
