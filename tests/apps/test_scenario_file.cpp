@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -206,4 +208,61 @@ TEST_CASE("scenario files: an infeasible glide angle names the shallowest feasib
   // same for dives, -6.31 deg).
   CHECK(msg.find("the shallowest feasible glide angle is 6.31") != std::string::npos);
   CHECK(msg.find(" deg") != std::string::npos);
+}
+
+namespace {
+// nominal.toml with its reference glide angle replaced and `extra` added to [reference].
+fs::path nominal_with_reference(double glide_angle_deg, const std::string& extra) {
+  std::ifstream in(kScenarios / "nominal.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("[reference]");
+  REQUIRE(at != std::string::npos);
+  const auto key = text.find("glide_angle", at);
+  const auto eol = text.find('\n', key);
+  text.replace(key, eol - key, "glide_angle = " + std::to_string(glide_angle_deg) + "\n" + extra);
+  const fs::path p = fs::temp_directory_path() / "aug_test_reach.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("scenario files: a reference beyond the rail is refused with the reachable range",
+          "[apps][scenario][authority]") {
+  // +65 deg needs r_p1 = -0.1045 m: beyond the 0.09 m the cascade commands on a 0.1 m rail.
+  std::string msg;
+  try {
+    read_scenario_file(nominal_with_reference(65, ""));
+  } catch (const ScenarioError& e) {
+    msg = e.what();
+  }
+  INFO(msg);
+  CHECK(msg.find("key 'reference.glide_angle'") != std::string::npos);
+  CHECK(msg.find("beyond the actuators") != std::string::npos);
+  CHECK(msg.find("reachable glide angles at 0.3 m/s: [-61.") != std::string::npos);
+  // Asked to clip: the nearest reachable glide angle is flown, and the scenario says so.
+  const auto sc = read_scenario_file(nominal_with_reference(65, "clip = true"));
+  CHECK(sc.reference_clipped);
+  CHECK(sc.reference.glide_angle / kDeg == Approx(61.6).margin(0.1));
+  CHECK_FALSE(read_scenario_file(kScenarios / "nominal.toml").reference_clipped);
+}
+
+TEST_CASE("closed loop: an actuator held at its limit is flagged saturated",
+          "[apps][scenario][authority]") {
+  // A +-40 deg reversal keeps the mass command at the rail for longer than saturation_time:
+  // flagged, with the time, before the run ends; never in the shipped manoeuvre.
+  auto sc = read_scenario_file(nominal_with_reference(-40, ""));
+  sc.initial.glide_angle = 40 * kDeg;
+  sc.loop.duration = 30;
+  std::vector<aug::sim::TraceRow> rows;
+  const auto res = run(sc, "stw", aug::sim::Integrator::rk4, aug::sim::Structure::cascade, rows);
+  CHECK(res.status == RunStatus::saturated);
+  const auto first = std::find_if(rows.begin(), rows.end(),
+                                  [](const aug::sim::TraceRow& r) { return r.saturated == 1; });
+  REQUIRE(first != rows.end());
+  for (auto it = rows.begin(); it != first; ++it)
+    CHECK(std::abs(it->x[aug::state::r_p1]) <= 0.1);  // flagged before the end stop
+  auto nominal = read_scenario_file(kScenarios / "nominal.toml");
+  nominal.loop.duration = 20;
+  CHECK(run(nominal, "stw", aug::sim::Integrator::rk4, aug::sim::Structure::cascade, rows).status ==
+        RunStatus::ok);
 }

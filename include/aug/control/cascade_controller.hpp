@@ -38,8 +38,9 @@ struct CascadeParams {
   AlgorithmParams<Scalar> inner{};       ///< on s_r; output in m/s^2
   Scalar w1_max = std::numeric_limits<Scalar>::infinity();  ///< |w1| [m/s^2]
   BuoyancyControllerParams<Scalar> buoyancy{};
-  /// An actuator (the mass command at the rail, w1, the pump rate or the tank) held at its limit
-  /// longer than this raises ControlSample::saturated [s] (infinity: never).
+  /// An actuator (the mass command at the rail, w1, the pump rate or the tank) at its limit for
+  /// longer than this (net of a quarter of the time off the limit) raises
+  /// ControlSample::saturated [s] (infinity: never).
   Scalar saturation_time = Scalar(5);
   GliderParameters<Scalar> nominal{};  ///< the controller's own model copy
 
@@ -285,13 +286,17 @@ class CascadeController {
   }
 
   // Time each actuator has spent at its limit (outer: the rail, inner: w1, buoyancy: pump or
-  // tank); saturated_ once any exceeds saturation_time (sticky until reset()).
+  // tank), net of a quarter of the time off it; saturated_ once any exceeds saturation_time
+  // (sticky until reset()).
   bool track_saturation(Scalar dt) noexcept {
     const bool at[3] = {outer_.algorithm().state().saturation() != Saturation::none,
                         inner_.algorithm().state().saturation() != Saturation::none,
                         buoyancy_.algorithm().state().saturation() != Saturation::none};
     for (int i = 0; i < 3; ++i) {
-      at_limit_[i] = at[i] ? at_limit_[i] + dt : Scalar(0);
+      // Net time at the limit: a quarter of the time off it is forgiven, so an actuator that
+      // keeps returning to its limit (e.g. against a periodic disturbance) is caught too.
+      at_limit_[i] = at[i] ? at_limit_[i] + dt : at_limit_[i] - dt / Scalar(4);
+      if (at_limit_[i] < Scalar(0)) at_limit_[i] = Scalar(0);
       if (at_limit_[i] > p_.saturation_time) saturated_ = true;
     }
     return saturated_;
