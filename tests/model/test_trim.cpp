@@ -11,7 +11,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 }
 
-TEST_CASE("trim matches the reference values of glider-model.md", "[model][trim]") {
+TEST_CASE("trim matches the reference values of docs/model.md", "[model][trim]") {
   const aug::GliderParameters<double> p;
   const auto dive = aug::compute_trim(p, -25 * kDeg, 0.3);
   REQUIRE(dive.ok());

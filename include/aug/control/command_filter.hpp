@@ -1,6 +1,6 @@
 #pragma once
 // Second-order command filter with a rate limit: turns the outer loop's moving-mass position
-// command r_c (continuous, but only Lipschitz) into a reference r_ref that is twice
+// command r_c (continuous, but not Lipschitz) into a reference r_ref that is twice
 // differentiable, so the inner sliding loop never has to differentiate a super-twisting output:
 //   r_ref_ddot = omega_f^2 (r_c - r_ref) - 2 zeta omega_f r_ref_dot,   |r_ref_dot| <= rate_max.
 

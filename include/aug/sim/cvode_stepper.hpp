@@ -5,8 +5,8 @@
 // Host-side only (heap, SUNDIALS, may rethrow what `sys` throws); link aug::cvode (CMake option
 // AUG_WITH_SUNDIALS). The stepper knows nothing of sign(): keeping discontinuities out of the
 // right-hand side is the caller's job. Integrate between control samples (zero-order hold captured
-// inside `sys`) and let each integrate() call restart CVODE (sliding-mode-control.md,
-// "Discretisation and simulation").
+// inside `sys`) and let each integrate() call restart CVODE (docs/control.md, "Discretisation
+// and simulation").
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Rk4<State>: the classic fixed-step fourth-order Runge-Kutta stepper (the Simulink-style
-// reproduction of the continuous closed loop, sliding-mode-control.md "Discretisation and
+// reproduction of the continuous closed loop, docs/control.md "Discretisation and
 // simulation").
 //
 // A system is any callable `sys(const State& x, State& dxdt, Scalar t)` (boost::odeint shape);
