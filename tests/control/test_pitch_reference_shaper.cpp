@@ -13,6 +13,7 @@
 #include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/trim.hpp"
+#include "glider_rk4.hpp"
 
 using namespace aug;
 using namespace aug::control;
@@ -20,15 +21,7 @@ using namespace aug::control;
 namespace {
 constexpr double deg = 3.14159265358979323846 / 180.0;
 
-template <class S>
-GliderState<S> rk4_step(const GliderModel<S>& m, const GliderState<S>& x, const GliderInput<S>& u,
-                        S dt) {
-  const GliderState<S> k1 = m.derivative(S(0), x, u);
-  const GliderState<S> k2 = m.derivative(S(0), GliderState<S>(x + (dt / 2) * k1), u);
-  const GliderState<S> k3 = m.derivative(S(0), GliderState<S>(x + (dt / 2) * k2), u);
-  const GliderState<S> k4 = m.derivative(S(0), GliderState<S>(x + dt * k3), u);
-  return x + (dt / 6) * (k1 + S(2) * (k2 + k3) + k4);
-}
+using aug::test::rk4_step;
 }  // namespace
 
 TEMPLATE_TEST_CASE("Shaper: bounds hold exactly, no overshoot, target reached", "[control][shaper]",
