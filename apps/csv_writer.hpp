@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-#include "aug/sim/trace.hpp"
+#include "aug/sim/columns.hpp"
 
 namespace aug::apps {
 

@@ -51,6 +51,13 @@ if(TARGET aug_sim)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)
   endforeach()
   aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
+  # The shipped scenarios' metrics against the stored reference (tolerance in the script).
+  if(EXISTS /usr/bin/python3)
+    add_test(NAME apps_reference_metrics
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_metrics.py ${sim}
+                     ${sim_scratch}/reference)
+    set_tests_properties(apps_reference_metrics PROPERTIES TIMEOUT 600)
+  endif()
   # docs/aug_sim.md's table of trace columns is generated from the code (scripts/results.sh).
   add_test(NAME docs_trace_columns
            COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DDOC=${PROJECT_SOURCE_DIR}/docs/aug_sim.md

@@ -111,6 +111,15 @@ bool envelope_stop(const Plant& plant, const LoopOptions& o, const typename Plan
   return !o.continue_past_envelope || !x.allFinite();
 }
 
+/// Whether Loop has the continuous form (integral_count, Integrals, continuous()); a sampled-only
+/// controller flies in sampled mode without it.
+template <class Loop, class = void>
+struct has_continuous_form : std::false_type {};
+template <class Loop>
+struct has_continuous_form<Loop,
+                           std::void_t<decltype(Loop::integral_count), typename Loop::Integrals>>
+    : std::true_type {};
+
 /// The reference of the sample at t: a constant, or the value of a reference generator.
 template <class Reference, class Refs>
 Reference reference_at(Refs& refs, double t) {
@@ -161,50 +170,57 @@ RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0, Re
     return res;
   }
 
-  // Continuous mode: [plant state; integrals] integrated together by RK4.
-  constexpr int nx = State::RowsAtCompileTime;
-  constexpr int nz = Loop::integral_count;
-  using Augmented = Eigen::Matrix<double, nx + nz, 1>;
-  using Integrals = typename Loop::Integrals;
-  Augmented y;
-  y << x0, loop.initial_integrals(x0);
-  Reference ref = detail::reference_at<Reference>(refs, 0.0);
-  auto evaluate = [&](const Augmented& ya, double ts, Integrals& z_dot, Input& d) {
-    const State xs = ya.template head<nx>();
-    const Integrals z = ya.template tail<nz>();
-    d = plant.disturbance(ts, xs);
-    return loop.continuous(xs, ref, z, z_dot, plant.known(d));
-  };
-  auto sys = [&](const Augmented& ya, Augmented& dy, double ts) {
-    Integrals z_dot;
-    Input d;
-    const auto cs = evaluate(ya, ts, z_dot, d);
-    const State xs = ya.template head<nx>();
-    dy << plant.derivative(ts, xs, cs.u), z_dot;
-  };
-  const Rk4<Augmented> rk4;
-  for (long k = 0;; ++k) {
-    const double t = double(k) * Ts;
-    plant.apply_events(t);
-    const State x = y.template head<nx>();
-    const bool stop = detail::envelope_stop(plant, o, x, t, res);
-    if (k > 0) ref = detail::reference_at<Reference>(refs, t);
-    Integrals z_dot;
-    Input d;
-    const auto cs = evaluate(y, t, z_dot, d);
-    record(plant.row(t, x, ref, cs, d));
-    res.t_end = t;
-    ++res.samples;
-    if (stop || k == n) break;
-    const Status st = rk4.integrate_n(sys, y, t, t + Ts, o.rk4_substeps);
-    if (!st.ok()) {
-      res.status = RunStatus::solver;
-      std::snprintf(res.reason, sizeof res.reason, "solver: rk4: %s at t=%.6g s", st.error().reason,
-                    t);
-      break;
+  if constexpr (!detail::has_continuous_form<Loop>::value) {
+    res.status = RunStatus::solver;
+    std::snprintf(res.reason, sizeof res.reason,
+                  "continuous mode: this controller has no continuous form (use sampled mode)");
+    return res;
+  } else {
+    // Continuous mode: [plant state; integrals] integrated together by RK4.
+    constexpr int nx = State::RowsAtCompileTime;
+    constexpr int nz = Loop::integral_count;
+    using Augmented = Eigen::Matrix<double, nx + nz, 1>;
+    using Integrals = typename Loop::Integrals;
+    Augmented y;
+    y << x0, loop.initial_integrals(x0);
+    Reference ref = detail::reference_at<Reference>(refs, 0.0);
+    auto evaluate = [&](const Augmented& ya, double ts, Integrals& z_dot, Input& d) {
+      const State xs = ya.template head<nx>();
+      const Integrals z = ya.template tail<nz>();
+      d = plant.disturbance(ts, xs);
+      return loop.continuous(xs, ref, z, z_dot, plant.known(d));
+    };
+    auto sys = [&](const Augmented& ya, Augmented& dy, double ts) {
+      Integrals z_dot;
+      Input d;
+      const auto cs = evaluate(ya, ts, z_dot, d);
+      const State xs = ya.template head<nx>();
+      dy << plant.derivative(ts, xs, cs.u), z_dot;
+    };
+    const Rk4<Augmented> rk4;
+    for (long k = 0;; ++k) {
+      const double t = double(k) * Ts;
+      plant.apply_events(t);
+      const State x = y.template head<nx>();
+      const bool stop = detail::envelope_stop(plant, o, x, t, res);
+      if (k > 0) ref = detail::reference_at<Reference>(refs, t);
+      Integrals z_dot;
+      Input d;
+      const auto cs = evaluate(y, t, z_dot, d);
+      record(plant.row(t, x, ref, cs, d));
+      res.t_end = t;
+      ++res.samples;
+      if (stop || k == n) break;
+      const Status st = rk4.integrate_n(sys, y, t, t + Ts, o.rk4_substeps);
+      if (!st.ok()) {
+        res.status = RunStatus::solver;
+        std::snprintf(res.reason, sizeof res.reason, "solver: rk4: %s at t=%.6g s",
+                      st.error().reason, t);
+        break;
+      }
     }
+    return res;
   }
-  return res;
 }
 
 }  // namespace aug::sim

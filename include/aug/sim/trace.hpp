@@ -6,6 +6,7 @@
 #include <array>
 
 #include "aug/model/state.hpp"
+#include "aug/sim/columns.hpp"
 
 namespace aug::sim {
 
@@ -22,19 +23,6 @@ struct TraceRow {
   double s_m = 0;                 ///< inner mass-position surface of the cascade [m/s]
   double saturated = 0;           ///< 1 once an actuator sat at its limit too long, else 0
 };
-
-/// One column of a trace: what the CSV header, the docs and the plot tool show, and its value.
-template <class Row>
-struct Column {
-  const char* name;
-  const char* unit;
-  const char* meaning;
-  double (*get)(const Row&);
-};
-
-/// Columns<Row>::list: the columns of a row type, in file order.
-template <class Row>
-struct Columns;
 
 template <>
 struct Columns<TraceRow> {
