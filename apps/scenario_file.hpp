@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -401,6 +402,33 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   detail::read_shaping(reference_keys, sc);
   const bool clip = reference_keys.flag("clip", false);
   {
+    // [sensors]: seed, estimator, and one table per measured quantity (docs/scenarios.md).
+    auto ss = top.section("sensors");
+    auto& set = loop.sensors;
+    const double seed = ss.number("seed", 1);
+    if (!(seed >= 0 && seed <= 9007199254740992.0 && seed == std::floor(seed)))
+      ss.fail("seed", "must be a whole number >= 0");
+    set.seed = static_cast<std::uint64_t>(seed);
+    sc.estimator = ss.choice("estimator", sim::Estimator::none);
+    for (int i : sim::SensorSet::quantities) {
+      const char* name = state::name(i);
+      if (!ss.has(name)) continue;
+      auto q = ss.section(name);
+      sim::SensorModel& m = set.by_state[std::size_t(i)];
+      m.present = true;
+      m.sigma = q.number("sigma", 0);
+      m.bias = q.number("bias", 0);
+      m.quantum = q.number("quantum", 0);
+      const double delay = q.number("delay", 0);
+      if (!(delay >= 0 && delay <= sim::SensorModel::max_delay && delay == std::floor(delay)))
+        q.fail("delay", "must be a whole number of samples, 0..64");
+      m.delay = int(delay);
+      if (const Status st = m.validate(); !st) q.fail(st.error().field, to_message(st.error()));
+      q.done();
+    }
+    ss.done();
+  }
+  {
     auto d = top.section("disturbance");
     loop.disturbance.a1 = d.number("a1", 0);
     loop.disturbance.a2 = d.number("a2", 0);
@@ -488,6 +516,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     top.fail("cascade", "structure = \"cascade\" needs [cascade.<name>] tables");
   const Status st = loop.validate();
   if (!st) top.fail(st.error().field, to_message(st.error()));
+  if (loop.mode == sim::Mode::continuous && !loop.sensors.exact())
+    top.fail("mode", "sensors need the sampled mode (a continuous controller has no samples)");
   top.done();
   return sc;
 }

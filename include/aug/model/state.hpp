@@ -21,6 +21,13 @@ enum Index : int {
 };
 constexpr int size = 9;
 constexpr int dynamic_size = 7;  ///< states that feed back into the dynamics (x, z do not)
+
+/// The name of state i, as the trace columns and the scenario keys spell it.
+constexpr const char* name(int i) noexcept {
+  const char* const names[size] = {"theta",    "omega2", "v1", "v3", "r_p1",
+                                   "r_p1_dot", "m_b",    "x",  "z"};
+  return i >= 0 && i < size ? names[i] : "?";
+}
 }  // namespace state
 
 /// Positions in the input vector u = [w1, u_b].

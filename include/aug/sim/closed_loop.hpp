@@ -17,6 +17,8 @@
 //   Known known(const Input& d) const;                      // what the controller is told of d
 //   EnvelopeCheck check(const State& x) const;              // inside the model's valid region?
 //   Row row(t, x, ref, sample, d) const;                    // one trace row
+//   optional: State measure(double t, const State& x);      // what the controller receives
+//                                                           // (sampled mode; default: x)
 // References: a constant Plant::Reference, or a callable ref(t) -> Plant::Reference called once
 //   per control sample in time order (e.g. a reference shaper); held over the sample interval.
 // Loop concept: Sample update(x, ref, dt, known) (Sample has .u); for the continuous mode also
@@ -26,6 +28,7 @@
 #include <cstdio>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "aug/core/result.hpp"
 #include "aug/sim/rk4.hpp"
@@ -120,6 +123,21 @@ struct has_continuous_form<Loop,
                            std::void_t<decltype(Loop::integral_count), typename Loop::Integrals>>
     : std::true_type {};
 
+/// What the controller receives of x: the plant's measurement model, if it has one.
+template <class Plant, class = void>
+struct has_measure : std::false_type {};
+template <class Plant>
+struct has_measure<Plant, std::void_t<decltype(std::declval<Plant&>().measure(
+                              0.0, std::declval<const typename Plant::State&>()))>>
+    : std::true_type {};
+template <class Plant>
+typename Plant::State measured(Plant& plant, double t, const typename Plant::State& x) {
+  if constexpr (has_measure<Plant>::value)
+    return plant.measure(t, x);
+  else
+    return x;
+}
+
 /// The reference of the sample at t: a constant, or the value of a reference generator.
 template <class Reference, class Refs>
 Reference reference_at(Refs& refs, double t) {
@@ -151,7 +169,8 @@ RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0, Re
       const bool stop = detail::envelope_stop(plant, o, x, t, res);
       const Reference ref = detail::reference_at<Reference>(refs, t);
       const Input d = plant.disturbance(t, x);
-      const auto cs = loop.update(x, ref, Ts, plant.known(d));
+      const State y = detail::measured(plant, t, x);
+      const auto cs = loop.update(y, ref, Ts, plant.known(d));
       record(plant.row(t, x, ref, cs, d));
       res.t_end = t;
       ++res.samples;

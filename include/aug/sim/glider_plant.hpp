@@ -4,6 +4,8 @@
 // and the envelope of the model's valid region. One TraceRow per control sample.
 
 #include <cstddef>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "aug/control/single_loop_controller.hpp"
@@ -11,6 +13,7 @@
 #include "aug/sim/closed_loop.hpp"
 #include "aug/sim/disturbance.hpp"
 #include "aug/sim/envelope.hpp"
+#include "aug/sim/sensors.hpp"
 #include "aug/sim/trace.hpp"
 
 namespace aug::sim {
@@ -22,6 +25,7 @@ struct GliderWorld {
   EnvelopeLimits envelope{};
   /// Tell the controller the disturbance (the paper's "known disturbance" variant only).
   bool disturbance_known_to_controller = false;
+  SensorSet sensors{};  ///< what the controller receives (default: the exact state)
 
   [[nodiscard]] Status validate() const noexcept {
     double previous_t = 0;
@@ -33,6 +37,7 @@ struct GliderWorld {
       if (!std::isfinite(e.hydro_factor) || !(e.hydro_factor > 0))
         return Error{"events.hydro_factor", "must be > 0", e.hydro_factor};
     }
+    if (const Status st = sensors.validate(); !st) return st;
     if (!std::isfinite(disturbance.a1))
       return Error{"disturbance.a1", "must be finite", disturbance.a1};
     if (!std::isfinite(disturbance.a2))
@@ -51,6 +56,14 @@ struct ClosedLoopOptions : LoopOptions, GliderWorld {
   }
 };
 
+namespace detail {
+template <class Sample, class = void>
+struct has_x_used : std::false_type {};
+template <class Sample>
+struct has_x_used<Sample, std::void_t<decltype(std::declval<const Sample&>().x_used)>>
+    : std::true_type {};
+}  // namespace detail
+
 class GliderPlant {
  public:
   using State = GliderState<double>;
@@ -60,7 +73,14 @@ class GliderPlant {
   using Row = TraceRow;
 
   GliderPlant(const GliderParameters<double>& p, const GliderWorld& world)
-      : model_(p), nominal_(p.hydro), world_(&world) {}
+      : model_(p), nominal_(p.hydro), world_(&world), sensors_(world.sensors) {}
+
+  /// The sensors' reading of x at this sample (call once per sample, in time order).
+  State measure(double /*t*/, const State& x) {
+    seen_ = sensors_.measure(x);
+    seen_valid_ = true;
+    return seen_;
+  }
 
   const GliderModel<double>& model() const noexcept { return model_; }
 
@@ -91,6 +111,10 @@ class GliderPlant {
     TraceRow r;
     r.t = t;
     r.x = x;
+    if constexpr (detail::has_x_used<Sample>::value)
+      r.x_seen = cs.x_used;  // an estimator's state: what the control law used
+    else
+      r.x_seen = seen_valid_ ? seen_ : x;
     r.m_em = model_.m_em(x);
     r.alpha = GliderModel<double>::alpha(x);
     r.xi = GliderModel<double>::xi(x);
@@ -117,6 +141,9 @@ class GliderPlant {
   GliderModel<double> model_;
   Hydrodynamics<double> nominal_;
   const GliderWorld* world_;
+  Sensors sensors_;
+  State seen_ = State::Zero();
+  bool seen_valid_ = false;
   std::size_t next_event_ = 0;
 };
 

@@ -36,6 +36,10 @@ struct EnumNames<Integrator> {
       {{Integrator::rk4, "rk4"}, {Integrator::cvode, "cvode"}}};
 };
 template <>
+struct EnumNames<Estimator> {
+  static constexpr NameList<Estimator, 1> list{{{Estimator::none, "none"}}};
+};
+template <>
 struct EnumNames<Structure> {
   static constexpr NameList<Structure, 2> list{
       {{Structure::cascade, "cascade"}, {Structure::paper, "paper"}}};

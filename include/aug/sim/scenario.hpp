@@ -16,6 +16,9 @@ namespace aug::sim {
 
 enum class Integrator { rk4, cvode };
 
+/// Where the controller's full state comes from: the sensors as they are, or an EKF.
+enum class Estimator { none, ekf };
+
 /// A steady glide named by its glide angle and speed.
 struct GlideSpec {
   double glide_angle = 0;  ///< xi [rad]
@@ -53,6 +56,7 @@ struct Scenario {
   GliderParameters<double> plant{};  ///< the simulated glider (controllers keep their own copy)
   ClosedLoopOptions loop{};
   Integrator integrator = Integrator::rk4;
+  Estimator estimator = Estimator::none;
   CvodeOptions cvode{};
   Structure structure = Structure::cascade;
   std::vector<SingleLoopSpec> single_loops;  ///< the paper's single loop, by name

@@ -12,9 +12,11 @@ namespace aug::sim {
 
 struct TraceRow {
   double t = 0;                                         ///< [s]
-  GliderState<double> x = GliderState<double>::Zero();  ///< theta .. z
-  double m_em = 0, alpha = 0, xi = 0, V = 0;            ///< derived outputs [kg, rad, rad, m/s]
-  double theta_ref = 0, m_em_ref = 0;                   ///< references [rad, kg]
+  GliderState<double> x = GliderState<double>::Zero();  ///< theta .. z (the true state)
+  /// What the control law used: the sensors' reading, or the estimator's state [SI units].
+  GliderState<double> x_seen = GliderState<double>::Zero();
+  double m_em = 0, alpha = 0, xi = 0, V = 0;  ///< derived outputs [kg, rad, rad, m/s]
+  double theta_ref = 0, m_em_ref = 0;         ///< references [rad, kg]
   double theta_target = 0;  ///< the pitch of the reference trim, where theta_ref is shaped to [rad]
   double w1 = 0, u_b = 0;   ///< controller commands, held until the next row [m/s^2, kg/s]
   double delta1 = 0, delta2 = 0;  ///< disturbances added to w1, u_b at t [m/s^2, kg/s]
@@ -27,7 +29,7 @@ struct TraceRow {
 template <>
 struct Columns<TraceRow> {
   using R = TraceRow;
-  static constexpr std::array<Column<R>, 27> list{{
+  static constexpr std::array<Column<R>, 35> list{{
       {"t", "s", "time", [](const R& r) { return r.t; }},
       {"theta", "rad", "pitch angle", [](const R& r) { return r.x[state::theta]; }},
       {"omega2", "rad/s", "pitch rate", [](const R& r) { return r.x[state::omega2]; }},
@@ -65,6 +67,21 @@ struct Columns<TraceRow> {
        [](const R& r) { return r.s_m; }},
       {"saturated", "1", "1 once an actuator has sat at its limit longer than saturation_time",
        [](const R& r) { return r.saturated; }},
+      {"theta_seen", "rad", "pitch the control law used (sensor reading or estimate)",
+       [](const R& r) { return r.x_seen[state::theta]; }},
+      {"omega2_seen", "rad/s", "pitch rate the control law used",
+       [](const R& r) { return r.x_seen[state::omega2]; }},
+      {"v1_seen", "m/s", "forward velocity the control law used",
+       [](const R& r) { return r.x_seen[state::v1]; }},
+      {"v3_seen", "m/s", "downward velocity the control law used",
+       [](const R& r) { return r.x_seen[state::v3]; }},
+      {"r_p1_seen", "m", "mass position the control law used",
+       [](const R& r) { return r.x_seen[state::r_p1]; }},
+      {"r_p1_dot_seen", "m/s", "mass speed the control law used",
+       [](const R& r) { return r.x_seen[state::r_p1_dot]; }},
+      {"m_b_seen", "kg", "ballast mass the control law used",
+       [](const R& r) { return r.x_seen[state::m_b]; }},
+      {"z_seen", "m", "depth the control law used", [](const R& r) { return r.x_seen[state::z]; }},
   }};
 };
 
