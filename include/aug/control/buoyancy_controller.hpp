@@ -59,22 +59,24 @@ class BuoyancyController {
   const SuperTwistingAlgorithm<Scalar>& algorithm() const noexcept { return channel_.algorithm(); }
   Scalar z() const noexcept { return channel_.z(); }
 
-  [[nodiscard]] BuoyancyOutput<Scalar> continuous(Scalar m_b, const BuoyancyReference<Scalar>& ref,
-                                                  Scalar z,
-                                                  Scalar delta2 = Scalar(0)) const noexcept {
+  [[nodiscard]] BuoyancyOutput<Scalar> continuous(
+      Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar z, Scalar delta2 = Scalar(0),
+      const PerturbationBounds<Scalar>* bounds = nullptr) const noexcept {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
     if (!prepare(m_b, ref, delta2, out, u_eq)) return out;
-    const Derivative<Scalar> d = channel_.evaluate(out.s2, z, shifted_limits(m_b, u_eq));
+    const Derivative<Scalar> d = channel_.evaluate(out.s2, z, shifted_limits(m_b, u_eq), bounds);
     out.valid = d.valid;
     out.z_dot = d.z_dot;
     out.u_b = u_eq + d.v;
     return out;
   }
 
-  /// Sampled form; a non-finite input holds the last u_b and raises fault().
+  /// Sampled form; a non-finite input holds the last u_b and raises fault(). `bounds`: this
+  /// sample's perturbation bounds for the variable-gain algorithm (nullptr: its constant ones).
   [[nodiscard]] Scalar update(Scalar m_b, const BuoyancyReference<Scalar>& ref, Scalar dt,
-                              Scalar delta2 = Scalar(0)) noexcept {
+                              Scalar delta2 = Scalar(0),
+                              const PerturbationBounds<Scalar>* bounds = nullptr) noexcept {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
     Scalar v{};
@@ -84,7 +86,7 @@ class BuoyancyController {
       return last_.u_b;
     }
     held_ = true;
-    if (!channel_.step(out.s2, dt, shifted_limits(m_b, u_eq), v)) return last_.u_b;
+    if (!channel_.step(out.s2, dt, shifted_limits(m_b, u_eq), v, bounds)) return last_.u_b;
     out.u_b = u_eq + v;
     last_ = out;
     held_ = false;

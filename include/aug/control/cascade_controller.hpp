@@ -16,6 +16,11 @@
 // that lag out: the outer algorithm runs on s1_bar = s1 - xi, with
 //   s1_bar_dot = v + k_xi xi + model error            (relative degree one in v).
 // Buoyancy is the paper's loop (BuoyancyController). Same STW / VGSTW algorithms in every loop.
+//
+// Variable gains: with Algorithm::variable_gain in the inner (or buoyancy) loop and an active
+// inner_bounds (buoyancy_bounds), the loop's bounds g1(x), g2(x) are evaluated at the measured
+// state every sample (sampled and continuous forms), so its gains k1(t,x), k2(t,x) follow the
+// state-dependent bound of delta1 (delta2) (disturbance_bound_model.hpp).
 
 #include <Eigen/Core>
 #include <limits>
@@ -23,6 +28,7 @@
 #include "aug/control/buoyancy_controller.hpp"
 #include "aug/control/command_filter.hpp"
 #include "aug/control/control_sample.hpp"
+#include "aug/control/disturbance_bound_model.hpp"
 #include "aug/control/pitch_controller.hpp"
 
 namespace aug::control {
@@ -43,6 +49,11 @@ struct CascadeParams {
   /// ControlSample::saturated [s] (infinity: never).
   Scalar saturation_time = Scalar(5);
   GliderParameters<Scalar> nominal{};  ///< the controller's own model copy
+  /// State-dependent perturbation bounds of the inner loop (where delta1 enters) and of the
+  /// buoyancy loop (delta2), added to that loop's constant variable-gain bounds. Inactive (all
+  /// zero) by default; an active model needs Algorithm::variable_gain in its loop.
+  DisturbanceBoundModel<Scalar> inner_bounds{};
+  DisturbanceBoundModel<Scalar> buoyancy_bounds{};
 
   Status validate() const noexcept {
     using aug::detail::is_finite;
@@ -65,6 +76,14 @@ struct CascadeParams {
     if (st) st = filter.validate();
     if (st) st = inner.validate();
     if (st) st = buoyancy.validate();
+    if (st) st = inner_bounds.validate();
+    if (st) st = buoyancy_bounds.validate();
+    if (st && inner_bounds.active() && inner.kind != Algorithm::variable_gain)
+      return Error{"inner_bounds", "state-dependent bounds need the variable_gain algorithm",
+                   static_cast<double>(inner.kind)};
+    if (st && buoyancy_bounds.active() && buoyancy.algorithm.kind != Algorithm::variable_gain)
+      return Error{"buoyancy_bounds", "state-dependent bounds need the variable_gain algorithm",
+                   static_cast<double>(buoyancy.algorithm.kind)};
     return st;
   }
 };
@@ -116,12 +135,15 @@ class CascadeController {
     if (!outer_.step(o.s1 - xi_, dt, outer_limits(o), v_outer)) return hold(out);
     const Scalar r_c = o.r_command(v_outer);
     const Inner in = inner_equivalent(x, filter_state_, r_c);
-    if (!inner_.step(in.s_r, dt, inner_limits(in.u_eq), v_inner)) return hold(out);
+    PerturbationBounds<Scalar> inner_b{}, buoyancy_b{};
+    if (!inner_.step(in.s_r, dt, inner_limits(in.u_eq), v_inner, inner_bounds_at(x, inner_b)))
+      return hold(out);
     const Scalar w1 = in.u_eq + v_inner;
     xi_ += dt * xi_rate(o, r_c, in.u_eq, xi_);  // explicit Euler, like z1
     filter_state_ = filter_.step(filter_state_, r_c, dt);
     out.u[input::w1] = w1;
-    out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2);
+    out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2,
+                                         buoyancy_bounds_at(x, buoyancy_b));
     out.s1 = o.s1;
     out.s2 = buoyancy_.last().s2;
     out.s_m = in.s_r;
@@ -152,9 +174,11 @@ class CascadeController {
     const Scalar r_c = o.r_command(dv.v);
     const FilterState<Scalar> fs{y[3], y[4]};
     const Inner in = inner_equivalent(x, fs, r_c);
-    const Derivative<Scalar> di = inner_.evaluate(in.s_r, y[2], inner_limits(in.u_eq));
-    const BuoyancyOutput<Scalar> b =
-        buoyancy_.continuous(x[state::m_b], ref.buoyancy, y[1], d.delta2);
+    PerturbationBounds<Scalar> inner_b{}, buoyancy_b{};
+    const Derivative<Scalar> di =
+        inner_.evaluate(in.s_r, y[2], inner_limits(in.u_eq), inner_bounds_at(x, inner_b));
+    const BuoyancyOutput<Scalar> b = buoyancy_.continuous(
+        x[state::m_b], ref.buoyancy, y[1], d.delta2, buoyancy_bounds_at(x, buoyancy_b));
     out.u << in.u_eq + di.v, b.u_b;
     out.s1 = o.s1;
     out.s2 = b.s2;
@@ -184,6 +208,23 @@ class CascadeController {
   /// The current filtered mass-position reference (sampled form) [m].
   FilterState<Scalar> mass_reference() const noexcept { return filter_state_; }
   Scalar mass_command() const noexcept { return last_r_c_; }
+  /// The inner (mass) loop's algorithm, e.g. for its current variable gains.
+  const SuperTwistingAlgorithm<Scalar>& inner_algorithm() const noexcept {
+    return inner_.algorithm();
+  }
+  const BuoyancyController<Scalar>& buoyancy() const noexcept { return buoyancy_; }
+  /// The perturbation bounds the inner / buoyancy loop uses at state x (its constant bounds when
+  /// the loop's model is inactive; zero for an algorithm other than variable_gain).
+  PerturbationBounds<Scalar> inner_bounds(const State& x) const noexcept {
+    PerturbationBounds<Scalar> b{};
+    const PerturbationBounds<Scalar>* pb = inner_bounds_at(x, b);
+    return pb ? *pb : p_.inner.variable_gain.bounds;
+  }
+  PerturbationBounds<Scalar> buoyancy_bounds(const State& x) const noexcept {
+    PerturbationBounds<Scalar> b{};
+    const PerturbationBounds<Scalar>* pb = buoyancy_bounds_at(x, b);
+    return pb ? *pb : p_.buoyancy.algorithm.variable_gain.bounds;
+  }
 
   bool fault() const noexcept {
     return fault_ || outer_.fault() || inner_.fault() || buoyancy_.fault();
@@ -259,6 +300,22 @@ class CascadeController {
   Inner inner_equivalent(const State& x, const FilterState<Scalar>& fs, Scalar r_c) const noexcept {
     const Scalar e_r = x[state::r_p1] - fs.r, e_r_dot = x[state::r_p1_dot] - fs.r_dot;
     return {p_.c_r * e_r + e_r_dot, filter_.acceleration(fs, r_c) - p_.c_r * e_r_dot};
+  }
+
+  // The state-dependent bounds at x into `b` and a pointer to them, or nullptr (the loop keeps
+  // its constant bounds: the path of an inactive model is the one without any model).
+  const PerturbationBounds<Scalar>* inner_bounds_at(const State& x,
+                                                    PerturbationBounds<Scalar>& b) const noexcept {
+    if (!p_.inner_bounds.active() || p_.inner.kind != Algorithm::variable_gain) return nullptr;
+    b = p_.inner_bounds.evaluate(p_.inner.variable_gain.bounds, x);
+    return &b;
+  }
+  const PerturbationBounds<Scalar>* buoyancy_bounds_at(
+      const State& x, PerturbationBounds<Scalar>& b) const noexcept {
+    const auto& a = p_.buoyancy.algorithm;
+    if (!p_.buoyancy_bounds.active() || a.kind != Algorithm::variable_gain) return nullptr;
+    b = p_.buoyancy_bounds.evaluate(a.variable_gain.bounds, x);
+    return &b;
   }
 
   OutputLimits<Scalar> inner_limits(Scalar u_eq) const noexcept {

@@ -15,22 +15,26 @@ class SlidingChannel {
 
   /// Continuous form at integral z within `limits` (the object is not changed). Invalid limits
   /// (NaN, v_min > v_max) give {valid = false}.
-  [[nodiscard]] Derivative<Scalar> evaluate(Scalar s, Scalar z,
-                                            const OutputLimits<Scalar>& limits) const noexcept {
+  /// `bounds`: this sample's perturbation bounds for the variable-gain algorithm (nullptr: its
+  /// constant params.bounds; the other algorithms ignore them).
+  [[nodiscard]] Derivative<Scalar> evaluate(
+      Scalar s, Scalar z, const OutputLimits<Scalar>& limits,
+      const PerturbationBounds<Scalar>* bounds = nullptr) const noexcept {
     SuperTwistingAlgorithm<Scalar> alg = algorithm_;
     if (!alg.state().set_output_limits(limits)) {  // e.g. NaN from a non-finite u_eq
       Derivative<Scalar> d;
       d.valid = false;
       return d;
     }
-    return alg.continuous(s, z);
+    return bounds ? alg.continuous(s, z, *bounds) : alg.continuous(s, z);
   }
 
   /// Sampled step within `limits`. False when the sample was refused (z unchanged, v the held
   /// output, fault raised): by the algorithm, or because `limits` are invalid (NaN, e.g. from a
   /// non-finite equivalent control). Detected even when an earlier refusal left the flag raised.
-  [[nodiscard]] bool step(Scalar s, Scalar dt, const OutputLimits<Scalar>& limits,
-                          Scalar& v) noexcept {
+  /// `bounds` as in evaluate().
+  [[nodiscard]] bool step(Scalar s, Scalar dt, const OutputLimits<Scalar>& limits, Scalar& v,
+                          const PerturbationBounds<Scalar>* bounds = nullptr) noexcept {
     auto& st = algorithm_.state();
     if (st.fault()) fault_ = true;  // keep an earlier refusal visible
     st.clear_fault();
@@ -39,7 +43,7 @@ class SlidingChannel {
       v = st.output();
       return false;
     }
-    v = algorithm_.update(s, dt);
+    v = bounds ? algorithm_.update(s, dt, *bounds) : algorithm_.update(s, dt);
     if (st.fault()) fault_ = true;
     return !st.fault();
   }

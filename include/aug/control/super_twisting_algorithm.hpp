@@ -175,6 +175,18 @@ class SuperTwistingAlgorithm {
     return dispatch(*this, [&](auto& a) { return a.update(s, dt); });
   }
 
+  /// As continuous(s, z) / update(s, dt), with this sample's perturbation bounds g1(t,x),
+  /// g2(t,x) for the variable-gain algorithm; the other algorithms have no bounds and ignore them.
+  [[nodiscard]] Derivative<Scalar> continuous(Scalar s, Scalar z,
+                                              const PerturbationBounds<Scalar>& b) const noexcept {
+    if (const auto* a = get_if<Algorithm::variable_gain>()) return a->continuous(s, z, b);
+    return continuous(s, z);
+  }
+  Scalar update(Scalar s, Scalar dt, const PerturbationBounds<Scalar>& b) noexcept {
+    if (auto* a = get_if<Algorithm::variable_gain>()) return a->update(s, dt, b);
+    return update(s, dt);
+  }
+
   /// The shared state (z, output, fault, limits) of the active algorithm.
   const detail::SuperTwistingState<Scalar>& state() const noexcept {
     return dispatch(*this,
