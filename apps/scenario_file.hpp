@@ -167,8 +167,11 @@ inline bool is_model_parameter(const std::string& field) {
 }
 
 /// One channel's algorithm: [controllers.<name>.pitch] or [controllers.<name>.buoyancy].
-inline control::AlgorithmParams<double> read_algorithm(Section s, control::Algorithm kind,
-                                                       control::Discretisation disc) {
+/// With `bounds` (the cascade's inner and buoyancy loops), a variable_gain loop may also give
+/// the state-dependent bound coefficients g1_theta ... g2_m_b (disturbance_bound_model.hpp).
+inline control::AlgorithmParams<double> read_algorithm(
+    Section s, control::Algorithm kind, control::Discretisation disc,
+    control::DisturbanceBoundModel<double>* bounds = nullptr) {
   control::AlgorithmParams<double> a;
   a.kind = kind;
   const double z_max = s.positive("z_max", std::numeric_limits<double>::infinity());
@@ -196,6 +199,16 @@ inline control::AlgorithmParams<double> read_algorithm(Section s, control::Algor
       a.variable_gain.bounds.g2 = s.number("g2", 0);
       a.variable_gain.discretisation = disc;
       a.variable_gain.limits.z_max = z_max;
+      if (bounds) {
+        bounds->g1_theta = s.number("g1_theta", 0);
+        bounds->g1_omega2 = s.number("g1_omega2", 0);
+        bounds->g1_m_b = s.number("g1_m_b", 0);
+        bounds->g2_theta = s.number("g2_theta", 0);
+        bounds->g2_omega2 = s.number("g2_omega2", 0);
+        bounds->g2_m_b = s.number("g2_m_b", 0);
+        const Status bs = bounds->validate();
+        if (!bs) s.fail(bs.error().field, to_message(bs.error()));
+      }
       break;
   }
   const Status st = a.validate();
@@ -263,8 +276,8 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
   p.saturation_time = a.saturation_time;
   p.nominal = nominal;
   p.outer = read_algorithm(s.section("outer"), kind, disc);
-  p.inner = read_algorithm(s.section("inner"), kind, disc);
-  p.buoyancy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc);
+  p.inner = read_algorithm(s.section("inner"), kind, disc, &p.inner_bounds);
+  p.buoyancy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc, &p.buoyancy_bounds);
   p.buoyancy.u_b_max = a.u_b_max;
   p.buoyancy.m_b_min = a.m_b_min;
   p.buoyancy.m_b_max = a.m_b_max;
