@@ -18,6 +18,7 @@
 #include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/model/trim.hpp"
+#include "vgsta_params.hpp"
 
 namespace {
 /// Counts operator new (tests/support/allocation_counter.cpp) while alive.
@@ -51,8 +52,10 @@ SingleLoopParams<S> paper_params(bool vgstw) {
 }
 
 template <class S>
-CascadeParams<S> cascade_params() {
-  return designed_cascade<S>(Algorithm::generalized);
+CascadeParams<S> cascade_params(bool variable_bounds) {
+  // variable_bounds: DMF gains evaluated from state-dependent bounds every sample.
+  return variable_bounds ? aug::test::vgsta_cascade<S>()
+                         : designed_cascade<S>(Algorithm::generalized);
 }
 
 /// Calls update() and continuous() n times on states along a small pitch oscillation about the
@@ -121,13 +124,13 @@ TEMPLATE_TEST_CASE("Glider controllers: update() and continuous() do not allocat
     CHECK(count == 0);
     CHECK(std::isfinite(double(sum)));
   }
-  {
+  for (const bool variable_bounds : {false, true}) {
     long count = -1;
     S sum(0);
     bool created = false;
     {
       Armed armed;
-      const auto c = CascadeController<S>::create(cascade_params<S>());
+      const auto c = CascadeController<S>::create(cascade_params<S>(variable_bounds));
       created = c.ok();
       if (created) {
         CascadeController<S> ctl = c.value();
@@ -135,7 +138,7 @@ TEMPLATE_TEST_CASE("Glider controllers: update() and continuous() do not allocat
       }
       count = allocations();
     }
-    INFO("cascade");
+    INFO("cascade, state-dependent bounds " << variable_bounds);
     REQUIRE(created);
     CHECK(count == 0);
     CHECK(std::isfinite(double(sum)));
