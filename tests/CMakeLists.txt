@@ -14,7 +14,7 @@ function(aug_add_catch_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(layer model control sim apps tools package embedded capi)
+foreach(layer model control estimation sim apps tools package embedded capi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -1,7 +1,7 @@
 #pragma once
-// Umbrella header: the embedded-grade core (model and control). Eigen + standard library only,
-// no heap, no exceptions in update(). The simulation layer (aug/sim/...) and the host helpers
-// (aug/core/error_message.hpp) are included separately.
+// Umbrella header: the embedded-grade core (model, control and estimation). Eigen + standard
+// library only, no heap, no exceptions in update(). The simulation layer (aug/sim/...) and the host
+// helpers (aug/core/error_message.hpp) are included separately.
 
 #include "aug/control/buoyancy_controller.hpp"
 #include "aug/control/cascade_controller.hpp"
@@ -13,6 +13,7 @@
 #include "aug/control/references.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/core/result.hpp"
+#include "aug/estimation/glider_ekf.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/linearize.hpp"
 #include "aug/model/parameters.hpp"
