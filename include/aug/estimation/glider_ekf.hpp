@@ -200,10 +200,12 @@ class GliderEkf {
     for (int k = 0; k < params_.substeps; ++k) {
       const Covariance A = jacobian(x, u);
       const Covariance Ah = A * h;
-      const Covariance F = Covariance::Identity() + Ah + Scalar(0.5) * (Ah * Ah);
+      const Covariance F = Covariance::Identity() + Ah + Scalar(0.5) * Ah.lazyProduct(Ah);
       rk4(x, u, h);
-      Covariance FP = F * P;
-      P.noalias() = FP * F.transpose();
+      // Coefficient-based (lazy) products: the blocked GEMM kernel Eigen picks for 8 x 8 keeps a
+      // reference to the heap in the image even though fixed sizes never reach it.
+      const Covariance FP = F.lazyProduct(P);
+      P.noalias() = FP.lazyProduct(F.transpose());
       for (int i = 0; i < ekf_state::size; ++i)
         P(i, i) += params_.process_noise[i] * params_.process_noise[i] * h;
       symmetrise(P);

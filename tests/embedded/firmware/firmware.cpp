@@ -1,8 +1,10 @@
-// A bare-metal autopilot loop around the float controllers: both structures are created once
-// at start-up with the nominal glider model (Table 3 gains for the paper's single loop, the
-// nominal scenario's VGSTW gains for the cascade), then updated once per SysTick on inputs read
-// from volatile "sensor" variables; the commands go to volatile "actuator" variables, so nothing
-// is optimised away. Built by tests/embedded/CMakeLists.txt (embedded_firmware test), never run.
+// A bare-metal autopilot loop around the float controllers and the state estimator: both
+// structures are created once at start-up with the nominal glider model (Table 3 gains for the
+// paper's single loop, the nominal scenario's VGSTW gains for the cascade), the EKF with its
+// default tuning; then, once per SysTick, the EKF predicts with the last commands and corrects
+// with the measured quantities, and the controllers update, on inputs read from volatile
+// "sensor" variables; commands and estimate go to volatile variables, so nothing is optimised
+// away. Built by tests/embedded/CMakeLists.txt (embedded_firmware test), never run.
 
 #include <cstdint>
 
@@ -10,6 +12,7 @@
 #include "aug/control/cascade_presets.hpp"
 #include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
+#include "aug/estimation/glider_ekf.hpp"
 
 using namespace aug;
 using namespace aug::control;
@@ -26,6 +29,8 @@ volatile float aug_fw_dt = 0.01f;
 // "Actuators" and health.
 volatile float aug_fw_w1 = 0.0f, aug_fw_u_b = 0.0f;
 volatile bool aug_fw_fault = false;
+// The estimate of the EKF (v1, v3 are what it adds: no Doppler log here).
+volatile float aug_fw_estimate[state::size] = {};
 }
 
 namespace {
@@ -44,6 +49,7 @@ CascadeParams<S> cascade_params() {
 // Static storage: constructed before main, never destroyed, no heap.
 SingleLoopController<S> g_single;
 CascadeController<S> g_cascade;
+estimation::GliderEkf<S> g_ekf;
 
 GliderState<S> read_state() {
   GliderState<S> x;
@@ -76,6 +82,25 @@ extern "C" __attribute__((noinline)) void aug_fw_cascade_step() {
   if (g_cascade.fault()) aug_fw_fault = true;
 }
 
+// One estimator sample: predict over dt with the commands last sent, correct with the six
+// measured quantities (pitch, pitch rate, depth, mass position and speed, ballast).
+extern "C" __attribute__((noinline)) void aug_fw_ekf_step() {
+  namespace m = estimation::measurement;
+  bool ok = g_ekf.predict(GliderInput<S>(aug_fw_w1, aug_fw_u_b), aug_fw_dt);
+  estimation::GliderMeasurement<S> y;
+  y.set(m::theta, aug_fw_state[state::theta]);
+  y.set(m::omega2, aug_fw_state[state::omega2]);
+  y.set(m::z, aug_fw_state[state::z]);
+  y.set(m::r_p1, aug_fw_state[state::r_p1]);
+  y.set(m::r_p1_dot, aug_fw_state[state::r_p1_dot]);
+  y.set(m::m_b, aug_fw_state[state::m_b]);
+  ok = g_ekf.correct(y) && ok;
+  const GliderState<S>& x = g_ekf.state();
+  for (int i = 0; i < state::size; ++i)
+    aug_fw_estimate[i] = x[i];
+  if (!ok) aug_fw_fault = true;
+}
+
 // Start-up: each controller is created in its own (not inlined) function, so the large
 // Result<> objects and parameter sets of the two never share the stack at the same time.
 __attribute__((noinline)) bool start_single_loop() {
@@ -92,8 +117,17 @@ __attribute__((noinline)) bool start_cascade() {
   return true;
 }
 
+__attribute__((noinline)) bool start_ekf() {
+  estimation::GliderEkfParams<S> p;
+  p.initial_state = read_state();  // a real autopilot: the first fix, v1, v3 from the trim
+  const auto created = estimation::GliderEkf<S>::create(p);
+  if (!created) return false;
+  g_ekf = created.value();
+  return true;
+}
+
 int main() {
-  if (!start_single_loop() || !start_cascade()) {
+  if (!start_single_loop() || !start_cascade() || !start_ekf()) {
     aug_fw_fault = true;
     for (;;) {
     }
@@ -103,6 +137,7 @@ int main() {
     while (aug_fw_ticks == seen)
       __asm volatile("wfi");
     seen = aug_fw_ticks;
+    aug_fw_ekf_step();          // the estimate of this sample
     aug_fw_cascade_step();      // the structure that flies
     aug_fw_single_loop_step();  // the paper's, for the size comparison
   }
