@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/cascade_presets.hpp"
 #include "aug/estimation/glider_ekf.hpp"
+#include "aug/model/linearize.hpp"
 #include "aug/model/trim.hpp"
 
 using namespace aug;
@@ -265,5 +267,63 @@ TEMPLATE_TEST_CASE("GliderEkf::create refuses bad parameters naming the field", 
     Params p;
     p.initial_state[state::x] = std::numeric_limits<S>::infinity();
     CHECK(std::string(GliderEkf<S>::create(p).error().field) == "initial_state");
+  }
+}
+
+TEST_CASE("v1, v3 are observable from pitch, pitch rate and depth through the model",
+          "[estimation][ekf][observability]") {
+  // Linearised filter model at the dive and climb trims: A = d f / d xf (x dropped), H = unit
+  // rows of the six measured quantities; O = [H; H A; ...; H A^7] must have rank 8.
+  const GliderParameters<double> p{};
+  const GliderModel<double> model(p);
+  for (const double xi : {-25 * deg, 25 * deg}) {
+    const GliderState<double> trim = compute_trim(p, xi, 0.3).value().state();
+    using Vec = Eigen::Matrix<double, ekf_state::size, 1>;
+    const auto f = [&](const Vec& xf) {
+      GliderState<double> x = trim;
+      for (int i = 0; i < ekf_state::size; ++i)
+        x[ekf_state::to_glider[i]] = xf[i];
+      const GliderState<double> dx = model.derivative(0, x, GliderInput<double>::Zero());
+      Vec d;
+      for (int i = 0; i < ekf_state::size; ++i)
+        d[i] = dx[ekf_state::to_glider[i]];
+      return d;
+    };
+    Vec x0;
+    for (int i = 0; i < ekf_state::size; ++i)
+      x0[i] = trim[ekf_state::to_glider[i]];
+    const Eigen::Matrix<double, 8, 8> A = numerical_jacobian<8>(f, x0);
+    // n = 7: without depth, z (which feeds nothing back) is dropped from the state.
+    const auto singular = [&](std::initializer_list<int> measured, int n) {
+      const Eigen::MatrixXd An = A.topLeftCorner(n, n);
+      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(int(measured.size()), n);
+      int row = 0;
+      for (const int m : measured)
+        H(row++, measurement::to_filter[m]) = 1;
+      Eigen::MatrixXd O(n * H.rows(), n);
+      Eigen::MatrixXd HAk = H;
+      for (int k = 0; k < n; ++k) {
+        O.middleRows(k * H.rows(), H.rows()) = HAk;
+        HAk = HAk * An;
+      }
+      // Scale each column by a typical size of its state so the singular values compare.
+      const double typical[8] = {0.1, 0.01, 0.1, 0.1, 0.01, 0.001, 0.1, 1};
+      for (int j = 0; j < n; ++j)
+        O.col(j) *= typical[j];
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(O);
+      return svd.singularValues();
+    };
+    const auto all = singular({measurement::theta, measurement::omega2, measurement::z,
+                               measurement::r_p1, measurement::r_p1_dot, measurement::m_b},
+                              8);
+    const auto no_depth = singular({measurement::theta, measurement::omega2, measurement::r_p1,
+                                    measurement::r_p1_dot, measurement::m_b},
+                                   7);
+    std::printf(
+        "observability at xi = %+.0f deg: sigma_min/sigma_max = %.3g (8 states, with depth), "
+        "%.3g (7 states, without depth)\n",
+        xi / deg, all[7] / all[0], no_depth[6] / no_depth[0]);
+    CHECK(all[7] / all[0] > 1e-8);
+    CHECK(no_depth[6] / no_depth[0] > 1e-8);
   }
 }
