@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -90,4 +91,52 @@ TEST_CASE("scaled() multiplies every hydrodynamic coefficient", "[model][paramet
   CHECK(s.K_M == Approx(-130));
   CHECK(s.K_q1 == Approx(-65));
   CHECK(s.K_q2 == Approx(-65));
+}
+
+TEST_CASE("the table of parameter names covers every field, by its own name",
+          "[model][parameters]") {
+  using aug::kGliderParameterCount;
+  using aug::kGliderParameterFields;
+  const char* const names[] = {"m_h",  "m_p", "m_df", "m_f1", "m_f3", "J2",  "r_p3", "g",
+                               "K_L0", "K_L", "K_D0", "K_D",  "K_M0", "K_M", "K_q1", "K_q2"};
+  static_assert(std::size(names) == kGliderParameterCount);
+  GliderParameters<double> p;
+  // Each row reaches a distinct field: give field i the value i + 1 through the table.
+  for (std::size_t i = 0; i < kGliderParameterCount; ++i) {
+    const auto& f = kGliderParameterFields<double>[i];
+    INFO(f.name);
+    CHECK(std::string(f.name) == names[i]);
+    CHECK(std::string(f.unit).size() > 0);
+    CHECK(aug::glider_parameter_index(f.name) == i);
+    CHECK(aug::is_glider_parameter(f.name));
+    f.of(p) = double(i + 1);
+  }
+  CHECK(p.m_h == 1);
+  CHECK(p.m_p == 2);
+  CHECK(p.m_df == 3);
+  CHECK(p.m_f1 == 4);
+  CHECK(p.m_f3 == 5);
+  CHECK(p.J2 == 6);
+  CHECK(p.r_p3 == 7);
+  CHECK(p.g == 8);
+  CHECK(p.hydro.K_L0 == 9);
+  CHECK(p.hydro.K_L == 10);
+  CHECK(p.hydro.K_D0 == 11);
+  CHECK(p.hydro.K_D == 12);
+  CHECK(p.hydro.K_M0 == 13);
+  CHECK(p.hydro.K_M == 14);
+  CHECK(p.hydro.K_q1 == 15);
+  CHECK(p.hydro.K_q2 == 16);
+  const GliderParameters<float> q;
+  CHECK(kGliderParameterFields<float>[10].of(q) == 2.15f);  // the const accessor, on float
+  CHECK(aug::glider_parameter_index("K_d0") == kGliderParameterCount);
+  CHECK_FALSE(aug::is_glider_parameter("hydro"));
+  // validate() names its fields by the table's names.
+  for (std::size_t i = 0; i < kGliderParameterCount; ++i) {
+    GliderParameters<double> bad;
+    kGliderParameterFields<double>[i].of(bad) = std::numeric_limits<double>::quiet_NaN();
+    const auto s = bad.validate();
+    REQUIRE_FALSE(s.ok());
+    CHECK(std::string(s.error().field) == kGliderParameterFields<double>[i].name);
+  }
 }

@@ -2,6 +2,9 @@
 // Physical parameters of the longitudinal glider model (Graver's sample glider), SI units.
 // Sources and the corrections to the paper's Table 2 are listed in docs/model.md.
 
+#include <cstddef>
+#include <string_view>
+
 #include "aug/core/result.hpp"
 
 namespace aug {
@@ -85,5 +88,64 @@ struct GliderParameters {
     return Ok{};
   }
 };
+
+/// One field of GliderParameters in the table of parameter names: its name (exactly the field's
+/// name, the key of the scenario files' [plant] and [model] tables), its SI unit, and the member
+/// that holds it (a top-level field, or one of `hydro`'s coefficients).
+template <class Scalar>
+struct GliderParameterField {
+  const char* name;
+  const char* unit;
+  Scalar GliderParameters<Scalar>::*top;       ///< the field, or nullptr for a coefficient of hydro
+  Scalar Hydrodynamics<Scalar>::*coefficient;  ///< the coefficient of hydro, or nullptr
+
+  constexpr Scalar& of(GliderParameters<Scalar>& p) const noexcept {
+    return top ? p.*top : p.hydro.*coefficient;
+  }
+  constexpr const Scalar& of(const GliderParameters<Scalar>& p) const noexcept {
+    return top ? p.*top : p.hydro.*coefficient;
+  }
+};
+
+/// Number of GliderParameters fields (8 top-level + 8 hydrodynamic coefficients).
+constexpr std::size_t kGliderParameterCount = 16;
+
+/// The table of every GliderParameters field, in declaration order. The scenario reader, the
+/// simulation's parameter events and the error reports all name parameters through it.
+template <class Scalar>
+inline constexpr GliderParameterField<Scalar> kGliderParameterFields[kGliderParameterCount] = {
+    {"m_h", "kg", &GliderParameters<Scalar>::m_h, nullptr},
+    {"m_p", "kg", &GliderParameters<Scalar>::m_p, nullptr},
+    {"m_df", "kg", &GliderParameters<Scalar>::m_df, nullptr},
+    {"m_f1", "kg", &GliderParameters<Scalar>::m_f1, nullptr},
+    {"m_f3", "kg", &GliderParameters<Scalar>::m_f3, nullptr},
+    {"J2", "kg m^2", &GliderParameters<Scalar>::J2, nullptr},
+    {"r_p3", "m", &GliderParameters<Scalar>::r_p3, nullptr},
+    {"g", "m/s^2", &GliderParameters<Scalar>::g, nullptr},
+    {"K_L0", "kg/m", nullptr, &Hydrodynamics<Scalar>::K_L0},
+    {"K_L", "kg/m/rad", nullptr, &Hydrodynamics<Scalar>::K_L},
+    {"K_D0", "kg/m", nullptr, &Hydrodynamics<Scalar>::K_D0},
+    {"K_D", "kg/m/rad^2", nullptr, &Hydrodynamics<Scalar>::K_D},
+    {"K_M0", "kg", nullptr, &Hydrodynamics<Scalar>::K_M0},
+    {"K_M", "kg/rad", nullptr, &Hydrodynamics<Scalar>::K_M},
+    {"K_q1", "kg m^2/s", nullptr, &Hydrodynamics<Scalar>::K_q1},
+    {"K_q2", "kg m^2", nullptr, &Hydrodynamics<Scalar>::K_q2},
+};
+
+// A field added to GliderParameters or Hydrodynamics must be added to the table too.
+static_assert(sizeof(GliderParameters<double>) == kGliderParameterCount * sizeof(double),
+              "every GliderParameters field has a row in kGliderParameterFields");
+
+/// Index of the field called `name` in kGliderParameterFields, or kGliderParameterCount if none.
+constexpr std::size_t glider_parameter_index(std::string_view name) noexcept {
+  for (std::size_t i = 0; i < kGliderParameterCount; ++i)
+    if (name == kGliderParameterFields<double>[i].name) return i;
+  return kGliderParameterCount;
+}
+
+/// Whether `name` is a GliderParameters field (e.g. the field of a validation Error).
+constexpr bool is_glider_parameter(std::string_view name) noexcept {
+  return glider_parameter_index(name) < kGliderParameterCount;
+}
 
 }  // namespace aug
