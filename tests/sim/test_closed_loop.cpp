@@ -383,6 +383,60 @@ TEST_CASE("closed loop: a parameter event changes the plant at its time", "[sim]
   CHECK(std::string(bad.validate().error().field) == "events.hydro_factor");
 }
 
+TEST_CASE("closed loop: an event sets one plant parameter at its time", "[sim][events]") {
+  using aug::sim::ParameterEvent;
+  const std::size_t K_D0 = aug::glider_parameter_index("K_D0");
+  const std::size_t m_p = aug::glider_parameter_index("m_p");
+  Nominal nom;
+  nom.opts.duration = 1.0;
+  std::vector<TraceRow> base, ev;
+  REQUIRE(nom.run_rk4(base).status == RunStatus::ok);
+  Nominal with = nom;
+  with.opts.events = {ParameterEvent::set(0.5, K_D0, 1.3 * 2.15)};
+  REQUIRE(with.opts.validate().ok());
+  REQUIRE(with.opts.GliderWorld::validate(nom.plant).ok());
+  REQUIRE(with.run_rk4(ev).status == RunStatus::ok);
+  REQUIRE(ev.size() == base.size());
+  for (std::size_t k = 0; k <= 500; ++k) {
+    INFO("k = " << k);
+    REQUIRE(ev[k].x == base[k].x);
+  }
+  CHECK(ev[501].x != base[501].x);
+  // From t = 0.5 s the plant has K_D0 = 1.3 x 2.15 and nothing else changed.
+  GliderParameters<double> drag = nom.plant;
+  drag.hydro.K_D0 = 1.3 * 2.15;
+  const GliderModel<double> p_drag(drag), p_nominal(nom.plant);
+  for (std::size_t k : {500u, 750u}) {
+    CHECK(max_abs_diff(advance_one(p_drag, with.opts, ev[k], 1e-3, 1), ev[k + 1].x) < 1e-13);
+    CHECK(max_abs_diff(advance_one(p_nominal, with.opts, ev[k], 1e-3, 1), ev[k + 1].x) > 1e-12);
+  }
+
+  // Events compose in order: a parameter set survives a later one on another field; a
+  // hydro_factor scales the plant's coefficients at t = 0 (it replaces an earlier K_D0 change).
+  GliderParameters<double> p = nom.plant;
+  p = ParameterEvent::set(0.1, K_D0, 3.0).applied(p, nom.plant);
+  p = ParameterEvent::set(0.2, m_p, 10.0).applied(p, nom.plant);
+  CHECK(p.hydro.K_D0 == 3.0);
+  CHECK(p.m_p == 10.0);
+  p = ParameterEvent{0.3, 2.0}.applied(p, nom.plant);
+  CHECK(p.hydro.K_D0 == 2 * 2.15);
+  CHECK(p.hydro.K_L == 2 * 132.5);
+  CHECK(p.m_p == 10.0);
+
+  // A value that leaves the plant invalid is refused, naming the event's value.
+  ClosedLoopOptions bad = nom.opts;
+  bad.events = {ParameterEvent::set(0.5, aug::glider_parameter_index("K_L"), -1.0)};
+  CHECK(bad.validate().ok());  // finite: only the plant it makes is wrong
+  const aug::Status st = bad.GliderWorld::validate(nom.plant);
+  REQUIRE_FALSE(st.ok());
+  CHECK(std::string(st.error().field) == "events.value");
+  CHECK(st.error().value == -1.0);
+  bad.events = {ParameterEvent::set(0.5, m_p, std::numeric_limits<double>::quiet_NaN())};
+  CHECK(std::string(bad.validate().error().field) == "events.value");
+  bad.events = {ParameterEvent::set(0.5, aug::kGliderParameterCount + 1, 1.0)};
+  CHECK(std::string(bad.validate().error().field) == "events.parameter");
+}
+
 TEST_CASE("closed loop: parameter events must be in time order", "[sim][events]") {
   // The events are applied by walking the list in order; one listed after a later one would
   // wait for it (a factor 2 meant for t = 0.5 s would only act from t = 1 s), so such a list is

@@ -4,7 +4,9 @@
 // adds to u_b [kg/s]. The paper's scenario: a1 = 5 1/s^2 per rad, a2 = 0.1 1/s, omega = pi rad/s.
 
 #include <cmath>
+#include <cstddef>
 
+#include "aug/model/parameters.hpp"
 #include "aug/model/state.hpp"
 
 namespace aug::sim {
@@ -26,10 +28,39 @@ struct Disturbance {
   }
 };
 
-/// At time t the plant's hydrodynamic coefficients become `hydro_factor` times the nominal ones.
+/// At time t the plant changes, in one of two ways (the controller's model never changes):
+/// - hydro_factor (parameter = kGliderParameterCount, the default): every hydrodynamic
+///   coefficient becomes `hydro_factor` times the plant's coefficient at t = 0;
+/// - one parameter (ParameterEvent::set): field `parameter` of kGliderParameterFields becomes
+///   `value`; the others keep their current values.
 struct ParameterEvent {
   double t = 0.0;             ///< [s]
-  double hydro_factor = 1.0;  ///< multiplies every coefficient of the nominal plant
+  double hydro_factor = 1.0;  ///< multiplies every coefficient of the plant at t = 0
+  std::size_t parameter = kGliderParameterCount;  ///< index in kGliderParameterFields, or none
+  double value = 0.0;  ///< the parameter's new value [its unit in kGliderParameterFields]
+
+  /// At t, parameter `index` (of kGliderParameterFields) of the plant becomes `value`.
+  static ParameterEvent set(double t, std::size_t index, double value) noexcept {
+    ParameterEvent e;
+    e.t = t;
+    e.parameter = index;
+    e.value = value;
+    return e;
+  }
+  /// Sets one parameter (else scales the hydrodynamics).
+  bool sets_parameter() const noexcept { return parameter < kGliderParameterCount; }
+
+  /// The plant's parameters once this event has acted on `current`; `initial` are the plant's
+  /// parameters at t = 0 (what hydro_factor scales).
+  GliderParameters<double> applied(const GliderParameters<double>& current,
+                                   const GliderParameters<double>& initial) const noexcept {
+    GliderParameters<double> p = current;
+    if (sets_parameter())
+      kGliderParameterFields<double>[parameter].of(p) = value;
+    else
+      p.hydro = initial.hydro.scaled(hydro_factor);
+    return p;
+  }
 };
 
 }  // namespace aug::sim

@@ -30,7 +30,12 @@ struct GliderWorld {
       if (e.t < previous_t)  // applied in list order: an earlier time listed later would wait
         return Error{"events.t", "must not precede the previous event", e.t, true, previous_t};
       previous_t = e.t;
-      if (!std::isfinite(e.hydro_factor) || !(e.hydro_factor > 0))
+      if (e.parameter > kGliderParameterCount)
+        return Error{"events.parameter", "is not an index of kGliderParameterFields",
+                     double(e.parameter)};
+      if (e.sets_parameter() && !std::isfinite(e.value))
+        return Error{"events.value", "must be finite", e.value};
+      if (!e.sets_parameter() && (!std::isfinite(e.hydro_factor) || !(e.hydro_factor > 0)))
         return Error{"events.hydro_factor", "must be > 0", e.hydro_factor};
     }
     if (!std::isfinite(disturbance.a1))
@@ -40,6 +45,22 @@ struct GliderWorld {
     if (!std::isfinite(disturbance.omega))
       return Error{"disturbance.omega", "must be finite", disturbance.omega};
     return envelope.validate();
+  }
+
+  /// validate(), and the plant's parameters after each event (from `plant` at t = 0) pass
+  /// GliderParameters::validate(); the Error is that of the first event that breaks them, with
+  /// the reason of the broken parameter.
+  [[nodiscard]] Status validate(const GliderParameters<double>& plant) const noexcept {
+    if (const Status st = validate(); !st) return st;
+    GliderParameters<double> p = plant;
+    for (const auto& e : events) {
+      p = e.applied(p, plant);
+      if (const Status st = p.validate(); !st) {
+        if (e.sets_parameter()) return Error{"events.value", st.error().reason, e.value};
+        return Error{"events.hydro_factor", st.error().reason, e.hydro_factor};
+      }
+    }
+    return Ok{};
   }
 };
 
@@ -59,16 +80,17 @@ class GliderPlant {
   using Known = control::KnownDisturbance<double>;
   using Row = TraceRow;
 
+  /// The world's events must pass world.validate(p) (the plant they make is not checked here).
   GliderPlant(const GliderParameters<double>& p, const GliderWorld& world)
-      : model_(p), nominal_(p.hydro), world_(&world) {}
+      : model_(p), initial_(p), world_(&world) {}
 
   const GliderModel<double>& model() const noexcept { return model_; }
 
-  /// Events due at t change the plant's hydrodynamic coefficients (in list order).
+  /// Events due at t change the plant's parameters (in list order; ParameterEvent::applied).
   void apply_events(double t) noexcept {
     const auto& ev = world_->events;
     while (next_event_ < ev.size() && ev[next_event_].t <= t + 1e-12) {
-      model_.set_hydrodynamics(nominal_.scaled(ev[next_event_].hydro_factor));
+      model_ = GliderModel<double>(ev[next_event_].applied(model_.parameters(), initial_));
       ++next_event_;
     }
   }
@@ -115,7 +137,7 @@ class GliderPlant {
 
  private:
   GliderModel<double> model_;
-  Hydrodynamics<double> nominal_;
+  GliderParameters<double> initial_;  ///< the plant at t = 0 (what hydro_factor scales)
   const GliderWorld* world_;
   std::size_t next_event_ = 0;
 };

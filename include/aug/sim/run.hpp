@@ -104,10 +104,14 @@ RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o
 }  // namespace detail
 
 /// Flies controller `name` of the scenario's structure; `record(const TraceRow&)` sees each row.
-/// Throws std::invalid_argument for a name the scenario does not define.
+/// Throws std::invalid_argument for a name the scenario does not define, or for events that would
+/// leave the plant invalid (GliderWorld::validate(plant)).
 template <class Record>
 RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
   ClosedLoopOptions o = sc.loop;
+  // The events must leave a valid plant (the reader has said which one does not).
+  if (const Status st = o.GliderWorld::validate(sc.plant); !st)
+    throw std::invalid_argument(to_message(st.error()));
   if (sc.structure == Structure::paper) {
     const SingleLoopSpec& spec = detail::find_spec(sc.single_loops, name);
     o.disturbance_known_to_controller =
