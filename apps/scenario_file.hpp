@@ -33,8 +33,15 @@ class Section {
  public:
   Section(const toml::table& table, std::string path, std::string file)
       : table_(table), path_(std::move(path)), file_(std::move(file)) {}
+  /// A section whose errors on keys it does not hold are reported under `absent` instead (the
+  /// [model] keys over the [plant] ones: a model parameter not in [model] is the plant's).
+  Section(const toml::table& table, std::string path, std::string file, const Section& absent)
+      : Section(table, std::move(path), std::move(file)) {
+    absent_ = &absent;
+  }
 
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    if (absent_ && !key.empty() && !table_.get(key)) absent_->fail(key, problem);
     std::string where = file_ + ": ";
     const toml::node* n = key.empty() ? nullptr : table_.get(key);
     const std::string full = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
@@ -148,22 +155,32 @@ class Section {
   const toml::table& table_;
   std::string path_, file_;
   std::set<std::string> used_;
+  const Section* absent_ = nullptr;
 };
 
-/// Names of the controller's own model parameters (GliderParameters fields): an error on one of
-/// them is reported under [plant], where the user wrote it.
+/// Whether a validation Error's field is a GliderParameters field (kGliderParameterFields): an
+/// error of a controller's model requirement is reported where the user wrote the parameter.
 inline bool is_model_parameter(const std::string& field) {
-  static const std::set<std::string> names{"m_h",  "m_p", "m_df", "m_f1", "m_f3", "J2",
-                                           "r_p3", "g",   "K_L0", "K_L",  "K_D0", "K_D",
-                                           "K_M0", "K_M", "K_q1", "K_q2"};
-  return names.count(field) > 0;
+  return is_glider_parameter(field);
 }
 
-/// Fails on the controller's validation error, under the key the user wrote.
-[[noreturn]] inline void fail_params(const Section& controller, const Section& plant,
+/// Fails on the controller's validation error, under the key the user wrote. `model`: the [model]
+/// keys over the [plant] ones (a model parameter is named model.<key> where [model] gives it,
+/// else plant.<key>).
+[[noreturn]] inline void fail_params(const Section& controller, const Section& model,
                                      const Error& e) {
-  if (is_model_parameter(e.field)) plant.fail(e.field, to_message(e));
+  if (is_model_parameter(e.field)) model.fail(e.field, to_message(e));
   controller.fail(e.field, to_message(e));
+}
+
+/// [plant] or [model]: every GliderParameters field under its name (kGliderParameterFields); an
+/// absent key keeps its value in `p` (Graver's default for [plant], the plant's for [model]).
+inline void read_parameters(Section& s, GliderParameters<double>& p) {
+  for (const auto& f : kGliderParameterFields<double>)
+    f.of(p) = s.number(f.name, f.of(p));
+  const Status st = p.validate();
+  if (!st) s.fail(st.error().field, to_message(st.error()));
+  s.done();
 }
 
 /// One channel's algorithm: [controllers.<name>.pitch] or [controllers.<name>.buoyancy].
@@ -387,17 +404,16 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
 
   {
     auto p = top.section("plant");
-    sc.plant.r_p3 = p.number("r_p3", sc.plant.r_p3);
-    sc.plant.g = p.number("g", sc.plant.g);
-    sc.plant.m_f1 = p.number("m_f1", sc.plant.m_f1);
-    const Status st = sc.plant.validate();
-    if (!st) p.fail(st.error().field, to_message(st.error()));
-    p.done();
+    detail::read_parameters(p, sc.plant);
+    sc.model = sc.plant;  // [model]: what it does not say is the plant's
+    auto m = top.section("model");
+    detail::read_parameters(m, sc.model);
   }
+  // The run starts in the plant's trim; the references are the model's (docs/scenarios.md).
   auto initial_keys = top.section("initial");
   auto reference_keys = top.section("reference");
   sc.initial = detail::read_glide(initial_keys, sc.plant);
-  sc.reference = detail::read_glide(reference_keys, sc.plant);
+  sc.reference = detail::read_glide(reference_keys, sc.model);
   detail::read_shaping(reference_keys, sc);
   const bool clip = reference_keys.flag("clip", false);
   {
@@ -442,7 +458,7 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   }
   bool initial_clipped = false;
   detail::check_reachable(initial_keys, sc.plant, sc.initial, act, false, initial_clipped);
-  detail::check_reachable(reference_keys, sc.plant, sc.reference, act, clip, sc.reference_clipped);
+  detail::check_reachable(reference_keys, sc.model, sc.reference, act, clip, sc.reference_clipped);
   initial_keys.done();
   reference_keys.done();
   sc.structure = top.choice("structure", sim::Structure::cascade);
@@ -460,7 +476,10 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   // Only the tables of the structure that flies are required; both may be present.
   static const toml::table no_table;
   const toml::table* plant_table = root["plant"].as_table();
+  const toml::table* model_table = root["model"].as_table();
   const detail::Section plant_keys(plant_table ? *plant_table : no_table, "plant", file);
+  const detail::Section model_keys(model_table ? *model_table : no_table, "model", file,
+                                   plant_keys);
   const auto read_named = [&](const char* table, auto read_one) {
     auto cs = top.section(table);
     std::vector<std::string> names;
@@ -477,10 +496,10 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     return !names.empty();
   };
   const bool has_single_loops = read_named("controllers", [&](detail::Section s, const auto& n) {
-    sc.single_loops.push_back(detail::read_controller(std::move(s), n, sc.plant, plant_keys));
+    sc.single_loops.push_back(detail::read_controller(std::move(s), n, sc.model, model_keys));
   });
   const bool has_cascades = read_named("cascade", [&](detail::Section s, const auto& n) {
-    sc.cascades.push_back(detail::read_cascade(std::move(s), n, sc.plant, act, plant_keys));
+    sc.cascades.push_back(detail::read_cascade(std::move(s), n, sc.model, act, model_keys));
   });
   if (sc.structure == sim::Structure::paper && !has_single_loops)
     top.fail("controllers", "structure = \"paper\" needs [controllers.<name>] tables");

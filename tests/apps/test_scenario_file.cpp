@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -265,4 +266,132 @@ TEST_CASE("closed loop: an actuator held at its limit is flagged saturated",
   nominal.loop.duration = 20;
   CHECK(run(nominal, "stw", aug::sim::Integrator::rk4, aug::sim::Structure::cascade, rows).status ==
         RunStatus::ok);
+}
+
+namespace {
+using aug::GliderParameters;
+using aug::kGliderParameterFields;
+
+// minimal.toml with `extra` appended (new tables: [plant], [model], [[events]]), as a file.
+fs::path minimal_with(const std::string& extra, const std::string& name = "aug_test_params") {
+  std::ifstream in(kFixtures / "minimal.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path p = fs::temp_directory_path() / (name + ".toml");
+  std::ofstream(p) << text << "\n" << extra;
+  return p;
+}
+
+std::string error_reading(const fs::path& p) {
+  try {
+    read_scenario_file(p);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool same(const GliderParameters<double>& a, const GliderParameters<double>& b) {
+  for (const auto& f : kGliderParameterFields<double>)
+    if (f.of(a) != f.of(b)) return false;
+  return true;
+}
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  const std::string s = os.str();
+  return s.find_first_of(".e") == std::string::npos ? s + ".0" : s;
+}
+
+std::vector<aug::sim::TraceRow> fly_paper(const aug::sim::Scenario& sc) {
+  std::vector<aug::sim::TraceRow> rows;
+  const auto res = run(sc, "stw", aug::sim::Integrator::rk4, aug::sim::Structure::paper, rows);
+  REQUIRE(res.status == RunStatus::ok);
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("scenario files: [plant] and [model] accept every parameter by its field name",
+          "[apps][scenario][parameters]") {
+  const GliderParameters<double> graver;
+  for (const auto& f : kGliderParameterFields<double>) {
+    INFO(f.name);
+    const double d = f.of(graver);
+    const double v = d + 0.01 * (std::abs(d) + 1);  // a small valid change of each
+    const std::string line = std::string(f.name) + " = " + number(v) + "\n";
+    // In [plant]: the simulated glider, and the model follows it.
+    auto sc = read_scenario_file(minimal_with("[plant]\n" + line));
+    CHECK(f.of(sc.plant) == v);
+    CHECK(same(sc.model, sc.plant));
+    CHECK(same(sc.single_loops[0].params.pitch.nominal, sc.plant));
+    // In [model]: only the controllers' copy; the plant stays Graver's.
+    sc = read_scenario_file(minimal_with("[model]\n" + line));
+    CHECK(f.of(sc.model) == v);
+    CHECK(same(sc.plant, graver));
+    CHECK(same(sc.single_loops[0].params.pitch.nominal, sc.model));
+  }
+  // Unknown keys are still refused, in either table.
+  for (const char* table : {"plant", "model"}) {
+    const std::string msg =
+        error_reading(minimal_with("[" + std::string(table) + "]\nK_d0 = 1.0\n"));
+    INFO(msg);
+    CHECK(msg.find("key '" + std::string(table) + ".K_d0' (line 21): unknown key") !=
+          std::string::npos);
+  }
+  // A bad value names the key the user wrote.
+  std::string msg = error_reading(minimal_with("[model]\nK_D0 = -1.0\n"));
+  INFO(msg);
+  CHECK(msg.find("key 'model.K_D0' (line 21): K_D0 = -1: drag must be >= 0") != std::string::npos);
+  msg = error_reading(minimal_with("[plant]\nm_h = 0.0\n"));
+  CHECK(msg.find("key 'plant.m_h' (line 21): m_h = 0: must be finite and > 0") !=
+        std::string::npos);
+}
+
+TEST_CASE("scenario files: a controller's model error is named where the parameter was written",
+          "[apps][scenario][parameters]") {
+  // The pitch law needs r_p3 > 0 in its model; r_p3 = 0 is a valid plant.
+  std::string msg = error_reading(minimal_with("[model]\nr_p3 = 0.0\n"));
+  INFO(msg);
+  CHECK(msg.find("key 'model.r_p3' (line 21): r_p3 = 0: must be > 0") != std::string::npos);
+  msg = error_reading(minimal_with("[plant]\nr_p3 = 0.0\n"));
+  INFO(msg);
+  CHECK(msg.find("key 'plant.r_p3' (line 21): r_p3 = 0: must be > 0") != std::string::npos);
+  // The plant without the mass offset, flown by a controller whose model has it: accepted.
+  const auto sc = read_scenario_file(minimal_with("[plant]\nr_p3 = 0.0\n[model]\nr_p3 = 0.05\n"));
+  CHECK(sc.plant.r_p3 == 0.0);
+  CHECK(sc.single_loops[0].params.pitch.nominal.r_p3 == 0.05);
+}
+
+TEST_CASE("scenario files: a model apart from the plant flies differently",
+          "[apps][scenario][parameters]") {
+  const double K_D0 = 1.3 * 2.15;
+  // The plant's drag 30 % up; the controller knows it (equal) or does not ([model] nominal).
+  const auto equal = read_scenario_file(minimal_with("[plant]\nK_D0 = " + number(K_D0) + "\n"));
+  const auto apart = read_scenario_file(
+      minimal_with("[plant]\nK_D0 = " + number(K_D0) + "\n[model]\nK_D0 = 2.15\n"));
+  CHECK(apart.plant.hydro.K_D0 == K_D0);
+  CHECK(apart.model.hydro.K_D0 == 2.15);
+  CHECK(same(apart.single_loops[0].params.pitch.nominal, apart.model));
+  CHECK(same(equal.single_loops[0].params.pitch.nominal, equal.plant));
+  const auto a = fly_paper(equal), b = fly_paper(apart);
+  REQUIRE(a.size() == b.size());
+  // Both start in the plant's trim (the vehicle flies steadily at t = 0) ...
+  const auto x0 = aug::compute_trim(apart.plant, -25 * kDeg, 0.3).value().state();
+  CHECK((a[0].x - x0).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK((b[0].x - x0).cwiseAbs().maxCoeff() < 1e-15);
+  // ... and aim at the trim their model computes.
+  CHECK(a[0].theta_target == aug::compute_trim(equal.plant, 25 * kDeg, 0.3).value().theta);
+  CHECK(b[0].theta_target == aug::compute_trim(apart.model, 25 * kDeg, 0.3).value().theta);
+  CHECK(b[0].theta_target != a[0].theta_target);
+  CHECK((a.back().x - b.back().x).cwiseAbs().maxCoeff() > 1e-6);
+
+  // Writing the plant's values into [model] changes nothing.
+  const auto base = read_scenario_file(kFixtures / "minimal.toml");
+  const auto explicit_model =
+      read_scenario_file(minimal_with("[model]\nK_D0 = 2.15\nr_p3 = 0.05\n"));
+  const auto c = fly_paper(base), d = fly_paper(explicit_model);
+  REQUIRE(c.size() == d.size());
+  for (std::size_t k = 0; k < c.size(); ++k)
+    REQUIRE(c[k].x == d[k].x);
 }

@@ -29,9 +29,11 @@ struct Manoeuvre {
   control::GliderReference<double> ref{};
 };
 
+/// The start state is the plant's trim (the vehicle starts in steady flight); the references
+/// are the model's trim (what the autopilot computes from the model it knows).
 inline Manoeuvre manoeuvre(const Scenario& sc) {
   const auto x0 = compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed);
-  const auto xr = compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed);
+  const auto xr = compute_trim(sc.model, sc.reference.glide_angle, sc.reference.speed);
   if (!x0) throw std::invalid_argument("initial: " + to_message(x0.error()));
   if (!xr) throw std::invalid_argument("reference: " + to_message(xr.error()));
   Manoeuvre m;

@@ -44,13 +44,17 @@ struct CascadeSpec {
 struct Scenario {
   std::string name;
   std::string description;
-  GlideSpec initial{};             ///< the run starts in this trim
-  GlideSpec reference{};           ///< references (theta_d, m_b_d) of this trim from t = 0
+  GlideSpec initial{};    ///< the run starts in this trim of the plant (steady flight)
+  GlideSpec reference{};  ///< references (theta_d, m_b_d): this trim of the model, from t = 0
   bool reference_clipped = false;  ///< the asked-for trim was beyond reach: the nearest is flown
   /// theta_d(t) shaped from the initial to the reference pitch (else a step at t = 0).
   bool shape_pitch = true;
   control::PitchReferenceShaperParams<double> shaping{};
-  GliderParameters<double> plant{};  ///< the simulated glider (controllers keep their own copy)
+  GliderParameters<double> plant{};  ///< the simulated glider ([plant]; events change it)
+  /// The controllers' nominal model ([model]; every controller's params carry this copy): the
+  /// references are its trim, since the autopilot knows only its model. Equal to the plant
+  /// unless the scenario says otherwise.
+  GliderParameters<double> model{};
   ClosedLoopOptions loop{};
   Integrator integrator = Integrator::rk4;
   CvodeOptions cvode{};
