@@ -183,6 +183,47 @@ inline void read_parameters(Section& s, GliderParameters<double>& p) {
   s.done();
 }
 
+/// The table's names as text ("m_h, m_p, ...").
+inline std::string parameter_names() {
+  std::string names;
+  for (const auto& f : kGliderParameterFields<double>)
+    names += (names.empty() ? "" : ", ") + std::string(f.name);
+  return names;
+}
+
+/// [[events]] entry `e`: at t the plant's hydrodynamics become hydro_factor x those at t = 0, or
+/// its parameter `parameter` becomes `value`. `before` (the plant just before this event) becomes
+/// the plant after it, which must be valid.
+inline sim::ParameterEvent read_event(Section& e, const GliderParameters<double>& plant,
+                                      GliderParameters<double>& before) {
+  sim::ParameterEvent ev;
+  ev.t = e.number("t", 0, true);
+  if (ev.t < 0) e.fail("t", "must be >= 0");
+  const bool factor = e.has("hydro_factor"), one = e.has("parameter") || e.has("value");
+  if (factor && one)
+    e.fail(e.has("parameter") ? "parameter" : "value",
+           "give either hydro_factor or parameter and value, not both");
+  if (!factor && !one)
+    e.fail("hydro_factor", "missing (give hydro_factor, or parameter and value)");
+  const char* key = "hydro_factor";
+  if (factor) {
+    ev.hydro_factor = e.positive("hydro_factor", 1, true);
+  } else {
+    if (!e.has("parameter")) e.fail("parameter", "missing (the name of the parameter value sets)");
+    const std::string name = e.text("parameter", "");
+    ev.parameter = glider_parameter_index(name);
+    if (!ev.sets_parameter())
+      e.fail("parameter", "'" + name + "' is not one of: " + parameter_names());
+    ev.value = e.number("value", 0, true);
+    key = "value";
+  }
+  e.done();
+  before = ev.applied(before, plant);
+  const Status st = before.validate();
+  if (!st) e.fail(key, "the plant it makes is invalid: " + to_message(st.error()));
+  return ev;
+}
+
 /// One channel's algorithm: [controllers.<name>.pitch] or [controllers.<name>.buoyancy].
 inline control::AlgorithmParams<double> read_algorithm(Section s, control::Algorithm kind,
                                                        control::Discretisation disc) {
@@ -425,14 +466,10 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   }
   if (const toml::array* events = top.array_of_tables("events")) {
     int i = 0;
+    GliderParameters<double> plant_now = sc.plant;  // the plant as the events leave it
     for (const auto& node : *events) {
       detail::Section e(*node.as_table(), "events[" + std::to_string(i++) + "]", file);
-      sim::ParameterEvent ev;
-      ev.t = e.number("t", 0, true);
-      if (ev.t < 0) e.fail("t", "must be >= 0");
-      ev.hydro_factor = e.positive("hydro_factor", 1, true);
-      e.done();
-      loop.events.push_back(ev);
+      loop.events.push_back(detail::read_event(e, sc.plant, plant_now));
     }
   }
   {

@@ -395,3 +395,71 @@ TEST_CASE("scenario files: a model apart from the plant flies differently",
   for (std::size_t k = 0; k < c.size(); ++k)
     REQUIRE(c[k].x == d[k].x);
 }
+
+TEST_CASE("scenario files: an event sets one plant parameter at its time",
+          "[apps][scenario][events]") {
+  const auto base = read_scenario_file(kFixtures / "minimal.toml");
+  const auto sc = read_scenario_file(
+      minimal_with("[[events]]\nt = 0.1\nparameter = \"K_D0\"\nvalue = 2.795\n"));
+  REQUIRE(sc.loop.events.size() == 1);
+  const auto& ev = sc.loop.events[0];
+  CHECK(ev.t == 0.1);
+  CHECK(ev.sets_parameter());
+  CHECK(std::string(kGliderParameterFields<double>[ev.parameter].name) == "K_D0");
+  CHECK(ev.value == 2.795);
+  CHECK(same(sc.plant, base.plant));  // the plant at t = 0, and the model, are unchanged
+  CHECK(same(sc.model, base.model));
+  const auto a = fly_paper(base), b = fly_paper(sc);
+  REQUIRE(a.size() == b.size());
+  REQUIRE(a.size() == 201);
+  for (std::size_t k = 0; k <= 100; ++k) {
+    INFO("k = " << k);
+    REQUIRE(a[k].x == b[k].x);
+  }
+  CHECK(a[101].x != b[101].x);
+  CHECK((a.back().x - b.back().x).cwiseAbs().maxCoeff() > 1e-9);
+  // A hydro_factor event still reads as before.
+  const auto f = read_scenario_file(minimal_with("[[events]]\nt = 0.1\nhydro_factor = 1.3\n"));
+  REQUIRE(f.loop.events.size() == 1);
+  CHECK_FALSE(f.loop.events[0].sets_parameter());
+  CHECK(f.loop.events[0].hydro_factor == 1.3);
+}
+
+TEST_CASE("scenario files: a bad event is refused naming its key", "[apps][scenario][events]") {
+  struct Case {
+    const char* event;    // the [[events]] entry's keys after t = 0.1
+    const char* message;  // expected in the error
+  };
+  const Case cases[] = {
+      {"parameter = \"K_X\"\nvalue = 1.0\n",
+       "key 'events[0].parameter' (line 22): 'K_X' is not one of: m_h, m_p, m_df, m_f1, m_f3, J2, "
+       "r_p3, g, K_L0, K_L, K_D0, K_D, K_M0, K_M, K_q1, K_q2"},
+      {"parameter = \"K_L\"\nvalue = -1.0\n",
+       "key 'events[0].value' (line 23): the plant it makes is invalid: K_L = -1: lift slope must "
+       "be > 0"},
+      {"parameter = \"m_p\"\nvalue = nan\n", "key 'events[0].value' (line 23): must be finite"},
+      {"parameter = \"K_D0\"\n", "key 'events[0].value': missing (a number is required)"},
+      {"value = 2.0\n", "key 'events[0].parameter': missing"},
+      {"parameter = 3\nvalue = 2.0\n",
+       "key 'events[0].parameter' (line 22): expected a string, got an integer"},
+      {"hydro_factor = 1.3\nparameter = \"K_D0\"\nvalue = 2.0\n",
+       "key 'events[0].parameter' (line 23): give either hydro_factor or parameter and value, not "
+       "both"},
+      {"", "key 'events[0].hydro_factor': missing (give hydro_factor, or parameter and value)"},
+      {"parameter = \"K_D0\"\nvalue = 2.0\nfactor = 1.0\n",
+       "key 'events[0].factor' (line 24): unknown key"},
+  };
+  for (const Case& c : cases) {
+    const std::string msg =
+        error_reading(minimal_with(std::string("[[events]]\nt = 0.1\n") + c.event));
+    INFO(msg);
+    CHECK(msg.find(c.message) != std::string::npos);
+  }
+  // Each event acts on the plant the earlier ones left: the second makes it invalid.
+  const std::string msg =
+      error_reading(minimal_with("[[events]]\nt = 0.1\nparameter = \"m_df\"\nvalue = 51.0\n"
+                                 "[[events]]\nt = 0.15\nparameter = \"m_f1\"\nvalue = -1.0\n"));
+  INFO(msg);
+  CHECK(msg.find("key 'events[1].value' (line 27): the plant it makes is invalid: m_f1 = -1") !=
+        std::string::npos);
+}
