@@ -29,9 +29,11 @@ struct Manoeuvre {
   control::GliderReference<double> ref{};
 };
 
+/// The start state is the plant's trim (the vehicle starts in steady flight); the references
+/// are the model's trim (what the autopilot computes from the model it knows).
 inline Manoeuvre manoeuvre(const Scenario& sc) {
   const auto x0 = compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed);
-  const auto xr = compute_trim(sc.plant, sc.reference.glide_angle, sc.reference.speed);
+  const auto xr = compute_trim(sc.model, sc.reference.glide_angle, sc.reference.speed);
   if (!x0) throw std::invalid_argument("initial: " + to_message(x0.error()));
   if (!xr) throw std::invalid_argument("reference: " + to_message(xr.error()));
   Manoeuvre m;
@@ -104,10 +106,14 @@ RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o
 }  // namespace detail
 
 /// Flies controller `name` of the scenario's structure; `record(const TraceRow&)` sees each row.
-/// Throws std::invalid_argument for a name the scenario does not define.
+/// Throws std::invalid_argument for a name the scenario does not define, or for events that would
+/// leave the plant invalid (GliderWorld::validate(plant)).
 template <class Record>
 RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
   ClosedLoopOptions o = sc.loop;
+  // The events must leave a valid plant (the reader has said which one does not).
+  if (const Status st = o.GliderWorld::validate(sc.plant); !st)
+    throw std::invalid_argument(to_message(st.error()));
   if (sc.structure == Structure::paper) {
     const SingleLoopSpec& spec = detail::find_spec(sc.single_loops, name);
     o.disturbance_known_to_controller =
