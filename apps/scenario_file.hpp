@@ -585,8 +585,11 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     top.fail("cascade", "structure = \"cascade\" needs [cascade.<name>] tables");
   const Status st = loop.validate();
   if (!st) top.fail(st.error().field, to_message(st.error()));
-  if (loop.mode == sim::Mode::continuous && !loop.sensors.exact())
-    top.fail("mode", "sensors need the sampled mode (a continuous controller has no samples)");
+  if (loop.mode == sim::Mode::continuous &&
+      (!loop.sensors.exact() || sc.estimator != sim::Estimator::none))
+    top.fail("mode",
+             "sensors and estimators need the sampled mode (a continuous controller has "
+             "no samples)");
   top.done();
   return sc;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -462,4 +463,66 @@ TEST_CASE("scenario files: a bad event is refused naming its key", "[apps][scena
   INFO(msg);
   CHECK(msg.find("key 'events[1].value' (line 27): the plant it makes is invalid: m_f1 = -1") !=
         std::string::npos);
+}
+
+TEST_CASE(
+    "model mismatch: 20 seeded plants, every hydrodynamic coefficient +-30 % and the added "
+    "masses +-20 % in the plant only, fly the shipped manoeuvres",
+    "[apps][scenario][robustness]") {
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> hydro(0.7, 1.3), added(0.8, 1.2);
+  const char* files[] = {"nominal.toml", "disturbance.toml", "parameter_variation.toml"};
+  double worst_sse = 0;
+  int saturated = 0;
+  for (int draw = 0; draw < 20; ++draw) {
+    auto sc = read_scenario_file(kScenarios / files[draw % 3]);
+    auto& h = sc.plant.hydro;
+    for (double* c : {&h.K_L0, &h.K_L, &h.K_D0, &h.K_D, &h.K_M0, &h.K_M, &h.K_q1, &h.K_q2})
+      *c *= hydro(rng);
+    sc.plant.m_f1 *= added(rng);
+    sc.plant.m_f3 *= added(rng);
+    REQUIRE(sc.plant.validate().ok());
+    for (const auto& name : sc.controller_names()) {
+      INFO("draw " << draw << " " << files[draw % 3] << " " << name);
+      std::vector<aug::sim::TraceRow> rows;
+      const auto out = aug::sim::run(sc, name, [](const aug::sim::TraceRow&) {});
+      INFO("status: " << out.result.reason);
+      // Completed: ok, or saturated (the mass command sat at the rail during the transient).
+      CHECK((out.result.status == RunStatus::ok || out.result.status == RunStatus::saturated));
+      saturated += out.result.status == RunStatus::saturated;
+      CHECK(out.metrics.theta_sse <= 0.1 * kDeg);
+      worst_sse = std::max(worst_sse, out.metrics.theta_sse);
+    }
+  }
+  WARN("worst pitch sse over the 20 mismatched plants: "
+       << worst_sse / kDeg << " deg; " << saturated << " of 40 runs flagged saturated");
+}
+
+TEST_CASE("sensors and the EKF in the loop: datasheet noise, v1 and v3 not measured",
+          "[apps][scenario][estimation]") {
+  auto sc = read_scenario_file(kScenarios / "estimator_in_loop.toml");
+  REQUIRE(sc.estimator == aug::sim::Estimator::ekf);
+  REQUIRE_FALSE(sc.loop.sensors.by_state[aug::state::v1].present);
+  for (const auto& name : sc.controller_names()) {
+    INFO(name);
+    double worst = 0;
+    std::vector<double> theta;
+    const auto out = aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+      if (r.t >= 10)
+        worst = std::max(worst, std::hypot(r.x[aug::state::v1] - r.x_seen[aug::state::v1],
+                                           r.x[aug::state::v3] - r.x_seen[aug::state::v3]));
+      theta.push_back(r.x_seen[aug::state::theta]);
+    });
+    CHECK(out.result.status == RunStatus::ok);
+    CHECK(out.metrics.theta_sse <= 0.1 * kDeg);
+    CHECK(worst <= 0.01);  // EKF speed error after 10 s [m/s]
+    CHECK(std::isfinite(out.metrics.mass_travel_rate));
+    // The same seed gives the same run, bit for bit.
+    std::size_t k = 0;
+    bool same = true;
+    aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+      same = same && k < theta.size() && r.x_seen[aug::state::theta] == theta[k++];
+    });
+    CHECK(same);
+  }
 }

@@ -37,7 +37,8 @@ struct EnumNames<Integrator> {
 };
 template <>
 struct EnumNames<Estimator> {
-  static constexpr NameList<Estimator, 1> list{{{Estimator::none, "none"}}};
+  static constexpr NameList<Estimator, 2> list{
+      {{Estimator::none, "none"}, {Estimator::ekf, "ekf"}}};
 };
 template <>
 struct EnumNames<Structure> {

@@ -10,6 +10,7 @@
 
 #include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/core/error_message.hpp"
+#include "aug/estimation/estimated_controller.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/cvode_plant_integrator.hpp"
 #include "aug/sim/glider_plant.hpp"
@@ -108,6 +109,40 @@ RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o
 /// Flies controller `name` of the scenario's structure; `record(const TraceRow&)` sees each row.
 /// Throws std::invalid_argument for a name the scenario does not define, or for events that would
 /// leave the plant invalid (GliderWorld::validate(plant)).
+namespace detail {
+/// The EKF an estimating autopilot starts with: its model, started in the model's trim of the
+/// initial glide (what it believes), measurement noise from the scenario's sensors.
+inline estimation::GliderEkf<double> make_ekf(const Scenario& sc, bool (&measured)[8]) {
+  estimation::GliderEkfParams<double> p;
+  p.nominal = sc.model;
+  const auto x0 = compute_trim(sc.model, sc.initial.glide_angle, sc.initial.speed);
+  if (!x0) throw std::invalid_argument("initial: " + to_message(x0.error()));
+  p.initial_state = x0.value().state();
+  static constexpr int glider_index[8] = {state::theta,    state::omega2, state::z,  state::r_p1,
+                                          state::r_p1_dot, state::m_b,    state::v1, state::v3};
+  for (int i = 0; i < 8; ++i) {
+    const SensorModel& s = sc.loop.sensors.by_state[std::size_t(glider_index[i])];
+    // v1, v3 only from a velocity log (a [sensors.v1] / [sensors.v3] table); the rest always.
+    measured[i] = i < estimation::measurement::v1 || s.present;
+    if (s.present && s.sigma > 0) p.measurement_noise[i] = s.sigma;
+  }
+  const auto ekf = estimation::GliderEkf<double>::create(p);
+  if (!ekf) throw std::invalid_argument("sensors: " + to_message(ekf.error()));
+  return ekf.value();
+}
+
+/// Flies `loop` on the sensors as they are, or on the EKF's estimate.
+template <class Loop, class Record>
+RunOutcome fly_estimated(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o,
+                         Record& record) {
+  if (sc.estimator == Estimator::none) return fly_shaped(sc, loop, o, record);
+  bool measured[8];
+  const estimation::GliderEkf<double> ekf = make_ekf(sc, measured);
+  estimation::EstimatedController<Loop> estimated(ekf, loop, measured);
+  return fly_shaped(sc, estimated, o, record);
+}
+}  // namespace detail
+
 template <class Record>
 RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
   ClosedLoopOptions o = sc.loop;
@@ -121,13 +156,13 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
     const auto created = control::SingleLoopController<double>::create(spec.params);
     if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
     auto loop = created.value();
-    return detail::fly_shaped(sc, loop, o, record);
+    return detail::fly_estimated(sc, loop, o, record);
   }
   const CascadeSpec& spec = detail::find_spec(sc.cascades, name);
   const auto created = control::CascadeController<double>::create(spec.params);
   if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
   auto loop = created.value();
-  return detail::fly_shaped(sc, loop, o, record);
+  return detail::fly_estimated(sc, loop, o, record);
 }
 
 }  // namespace aug::sim
