@@ -109,6 +109,15 @@ PY
   echo
   table "$tmp/paper-continued/metrics.csv"
   echo
+  echo "## Studies: model error, sensors, estimation"
+  echo
+  echo "Rows of the tables above: \`model_mismatch\` (plant hydrodynamics +-30 %, added masses +20 %,"
+  echo "r_p3 -20 %, the controllers' model Graver's), \`sensor_noise\` (datasheet-like noise, v1 and v3"
+  echo "exact), \`estimator_in_loop\` (the same noise, no velocity log: v1 and v3 from the EKF,"
+  echo "docs/estimation.md). The EKF's speed error in the loop:"
+  echo
+  echo "![EKF speed error](figures/estimation/ekf_speed_error.png)"
+  echo
   echo "## Figures"
   echo
   for sc in nominal disturbance parameter_variation; do
@@ -134,6 +143,34 @@ for s in cascade paper paper-continued; do
   find "docs/figures/$s" -name '*.png' ! -name '*_pitch_buoyancy.png' ! -name '*_sliding.png' \
     ! -name '*_internal.png' -delete
 done
+# The EKF's speed error in the estimator-in-the-loop study (the true state against what the
+# control law used).
+mkdir -p docs/figures/estimation
+/usr/bin/python3 - "$tmp/cascade-rk4" docs/figures/estimation/ekf_speed_error.png <<'PY'
+import csv, math, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+fig, ax = plt.subplots(figsize=(7, 3.2))
+for c in ("stw", "vgstw"):
+    path = os.path.join(sys.argv[1], f"estimator_in_loop_{c}.csv")
+    if not os.path.exists(path):
+        continue
+    t, e = [], []
+    for i, r in enumerate(csv.DictReader(open(path))):
+        if i % 10:
+            continue
+        t.append(float(r["t"]))
+        e.append(100 * math.hypot(float(r["v1"]) - float(r["v1_seen"]), float(r["v3"]) - float(r["v3_seen"])))
+    ax.plot(t, e, label=c.upper(), lw=0.8)
+ax.axhline(1.0, color="k", ls="--", lw=0.8, label="1 cm/s")
+ax.set_xlabel("t [s]")
+ax.set_ylabel("|v - v_hat| [cm/s]")
+ax.set_title("EKF speed error, estimator_in_loop (seeded sensor noise)")
+ax.legend()
+fig.tight_layout()
+fig.savefig(sys.argv[2], dpi=110)
+PY
 # The README's summary: both structures, RK4, between its results markers.
 summary=$(/usr/bin/python3 - "$tmp/cascade-rk4/metrics.csv" "$tmp/paper-rk4/metrics.csv" <<'PY'
 import csv, math, sys

@@ -130,6 +130,26 @@ TEST_CASE("continuous RK4: no heap allocation inside sim::simulate", "[sim][no_a
   CHECK(r.allocations.malloc_calls == 0);
 }
 
+TEST_CASE("sampled RK4 with noisy, delayed sensors and the EKF in the loop: no heap allocation",
+          "[sim][no_alloc][estimation]") {
+  auto sc = make_scenario(Mode::sampled, Integrator::rk4);
+  sc.estimator = aug::sim::Estimator::ekf;
+  sc.loop.sensors.seed = 7;
+  for (int i : {aug::state::theta, aug::state::omega2, aug::state::z, aug::state::r_p1}) {
+    auto& m = sc.loop.sensors.by_state[std::size_t(i)];
+    m.present = true;
+    m.sigma = 1e-3;
+    m.quantum = 1e-4;
+    m.delay = 2;
+  }
+  const Run r = run_counted(sc);
+  report("sampled RK4 (cascade STW on the EKF, noisy sensors)", r);
+  REQUIRE(r.result.status == RunStatus::ok);
+  REQUIRE(r.rows == 20001);
+  CHECK(r.allocations.new_calls == 0);
+  CHECK(r.allocations.malloc_calls == 0);
+}
+
 TEST_CASE("sampled RK4, paper single loop up to its envelope exit: no heap allocation",
           "[sim][no_alloc]") {
   // the envelope-exit path (status text written with snprintf) runs inside the counted call
