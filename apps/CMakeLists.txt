@@ -8,9 +8,10 @@ install(TARGETS aug_trim aug_linearize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDI
 
 if(AUG_WITH_SUNDIALS)
   find_package(tomlplusplus REQUIRED)
+  find_package(Threads REQUIRED)
   add_executable(aug_sim aug_sim.cpp)
   target_link_libraries(aug_sim PRIVATE aug::aug aug::cvode CLI11::CLI11 tomlplusplus::tomlplusplus
-                                        aug_project_options)
+                                        Threads::Threads aug_project_options)
   target_compile_definitions(
     aug_sim PRIVATE AUG_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios"
                     AUG_INSTALL_SCENARIO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aug/scenarios")

@@ -3,12 +3,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "aug/sim/names.hpp"
@@ -142,26 +145,63 @@ void print_table(const std::vector<RunRecord>& runs) {
   }
 }
 
-/// Every selected controller of the scenario's structure, each trace streamed to its file.
-void run_scenario(const sim::Scenario& sc, const fs::path& out_dir, int thin,
-                  std::vector<RunRecord>& runs) {
-  for (const std::string& name : sc.controller_names()) {
-    apps::AtomicFile file(out_dir / (sc.name + "_" + name + ".csv"));
-    apps::CsvTraceWriter<sim::TraceRow> trace(file.stream(), thin);
-    RunRecord rec;
-    rec.scenario = sc.name;
-    rec.structure = sim::name_of(sc.structure);
-    rec.controller = name;
-    rec.integrator = sim::name_of(sc.integrator);
-    rec.mode = sim::name_of(sc.loop.mode);
-    rec.reference_clipped = sc.reference_clipped;
-    const sim::RunOutcome out = sim::run(sc, name, [&](const sim::TraceRow& r) { trace.add(r); });
-    rec.result = out.result;
-    rec.metrics = out.metrics;
-    trace.finish();
-    file.commit();
-    runs.push_back(std::move(rec));
-  }
+/// One (scenario, controller) run, its trace streamed to its file.
+RunRecord run_one(const sim::Scenario& sc, const std::string& name, const fs::path& out_dir,
+                  int thin) {
+  apps::AtomicFile file(out_dir / (sc.name + "_" + name + ".csv"));
+  apps::CsvTraceWriter<sim::TraceRow> trace(file.stream(), thin);
+  RunRecord rec;
+  rec.scenario = sc.name;
+  rec.structure = sim::name_of(sc.structure);
+  rec.controller = name;
+  rec.integrator = sim::name_of(sc.integrator);
+  rec.mode = sim::name_of(sc.loop.mode);
+  rec.reference_clipped = sc.reference_clipped;
+  const sim::RunOutcome out = sim::run(sc, name, [&](const sim::TraceRow& r) { trace.add(r); });
+  rec.result = out.result;
+  rec.metrics = out.metrics;
+  trace.finish();
+  file.commit();
+  return rec;
+}
+
+/// Every (scenario, controller) pair on `jobs` threads. The records keep the pairs' order, so
+/// the output does not depend on the number of threads; after a failure no new run starts and
+/// the first failure (in that order) is rethrown.
+std::vector<RunRecord> run_all(const std::vector<sim::Scenario>& scenarios, const fs::path& out_dir,
+                               int thin, unsigned jobs) {
+  struct Pair {
+    const sim::Scenario* sc;
+    std::string name;
+  };
+  std::vector<Pair> pairs;
+  for (const auto& sc : scenarios)
+    for (const auto& name : sc.controller_names())
+      pairs.push_back({&sc, name});
+  std::vector<RunRecord> runs(pairs.size());
+  std::vector<std::exception_ptr> errors(pairs.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  const auto work = [&] {
+    for (std::size_t i; !failed && (i = next++) < pairs.size();) {
+      try {
+        runs[i] = run_one(*pairs[i].sc, pairs[i].name, out_dir, thin);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  const unsigned n = std::max(1u, std::min<unsigned>(jobs, unsigned(pairs.size())));
+  std::vector<std::thread> threads;
+  for (unsigned k = 1; k < n; ++k)
+    threads.emplace_back(work);
+  work();
+  for (auto& t : threads)
+    t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return runs;
 }
 
 }  // namespace
@@ -205,6 +245,13 @@ int main(int argc, char** argv) {
   app.add_option("--sample-time", sample_time, "control sample time Ts [s] (default: the file's)");
   app.add_option("--duration", duration, "simulated time [s] (default: the file's)");
   app.add_option("--out", out_dir, "output folder DIR")->capture_default_str();
+  const unsigned cores = std::thread::hardware_concurrency();
+  int jobs = cores > 0 ? int(cores) : 1;
+  app.add_option("--jobs", jobs,
+                 "runs (scenario, controller pairs) in parallel threads; the files are the same "
+                 "for any N (default: the number of cores)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   app.add_option("--thin", thin, "write every N-th row of the traces (metrics use all rows)")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
@@ -300,8 +347,7 @@ int main(int argc, char** argv) {
 
   std::vector<RunRecord> runs;
   try {
-    for (const auto& sc : loaded)
-      run_scenario(sc, out_dir, thin, runs);
+    runs = run_all(loaded, out_dir, thin, unsigned(jobs));
     apps::write_text_atomically(fs::path(out_dir) / "metrics.csv", metrics_csv(runs));
   } catch (const std::exception& e) {
     std::cerr << "aug_sim: " << e.what() << "\n";

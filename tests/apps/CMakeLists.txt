@@ -45,7 +45,7 @@ if(TARGET aug_sim)
 
   set(sim $<TARGET_FILE:aug_sim>)
   set(sim_scratch ${CMAKE_CURRENT_BINARY_DIR}/aug_sim_scratch)
-  foreach(case outputs unwritable rename_fails)
+  foreach(case outputs jobs unwritable rename_fails)
     add_test(NAME apps_sim_${case}
              COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DWORK=${sim_scratch}/${case} -DCASE=${case}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)

@@ -121,6 +121,14 @@ if(CASE STREQUAL "outputs")
   run_sim(0 out err --scenario nominal --duration 3 --out ${WORK}/cascade2)
   expect_same_folders(${WORK}/cascade1 ${WORK}/cascade2)
 
+elseif(CASE STREQUAL "jobs")
+  # Parallel runs write the same files as one thread, in the same metrics order.
+  run_sim(0 out err --scenario nominal --scenario disturbance --duration 3 --jobs 1
+          --out ${WORK}/one)
+  run_sim(0 out err --scenario nominal --scenario disturbance --duration 3 --jobs 3
+          --out ${WORK}/three)
+  expect_same_folders(${WORK}/one ${WORK}/three)
+
 elseif(CASE STREQUAL "unwritable")
   # A path under a regular file, and a folder that cannot be created: refused with exit 2 before
   # any simulation (no summary table), and nothing is written anywhere.
