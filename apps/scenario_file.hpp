@@ -468,6 +468,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   auto initial_keys = top.section("initial");
   auto reference_keys = top.section("reference");
   sc.initial = detail::read_glide(initial_keys, sc.plant);
+  sc.initial_depth = initial_keys.number("depth", 0);
+  if (sc.initial_depth < 0) initial_keys.fail("depth", "must be >= 0 (below the sea surface)");
   sc.reference = detail::read_glide(reference_keys, sc.model);
   detail::read_shaping(reference_keys, sc);
   const bool clip = reference_keys.flag("clip", false);
@@ -519,6 +521,7 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     loop.envelope.alpha_max =
         e.positive("alpha_max_deg", loop.envelope.alpha_max / detail::kDeg) * detail::kDeg;
     loop.envelope.r_p1_max = e.positive("r_p1_max", loop.envelope.r_p1_max);
+    loop.envelope.sea_floor = e.positive("sea_floor", loop.envelope.sea_floor);
     e.done();
   }
   detail::Actuators act;
@@ -537,6 +540,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   bool initial_clipped = false;
   detail::check_reachable(initial_keys, sc.plant, sc.initial, act, false, initial_clipped);
   detail::check_reachable(reference_keys, sc.model, sc.reference, act, clip, sc.reference_clipped);
+  if (!(sc.initial_depth < loop.envelope.sea_floor))
+    initial_keys.fail("depth", "must be above the sea floor (envelope.sea_floor)");
   initial_keys.done();
   reference_keys.done();
   sc.structure = top.choice("structure", sim::Structure::cascade);

@@ -526,3 +526,25 @@ TEST_CASE("sensors and the EKF in the loop: datasheet noise, v1 and v3 not measu
     CHECK(same);
   }
 }
+
+TEST_CASE("no shipped scenario flies above the sea surface", "[apps][scenario][surface]") {
+  for (const auto& file : shipped_scenarios()) {
+    const auto sc = read_scenario_file(file);
+    for (const auto& name : sc.controller_names()) {
+      INFO(file.filename().string() << " " << name);
+      double z_min = 1e9;
+      const auto out = aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+        z_min = std::min(z_min, r.x[aug::state::z]);
+      });
+      CHECK(std::string(out.result.reason).find("surfaced") == std::string::npos);
+      CHECK(z_min >= 0);
+    }
+  }
+  // Started at the surface, the climb reaches it: the status says so.
+  auto sc = read_scenario_file(kScenarios / "nominal.toml");
+  sc.initial_depth = 0;
+  const auto out = aug::sim::run(sc, "stw", [](const aug::sim::TraceRow&) {});
+  CHECK(out.result.status == RunStatus::envelope);
+  CHECK(std::string(out.result.reason).find("surfaced: z = ") ==
+        0 + std::string("envelope: ").size());
+}

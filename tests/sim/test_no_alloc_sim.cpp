@@ -40,6 +40,7 @@ aug::sim::Scenario make_scenario(Mode mode, Integrator integrator) {
   aug::sim::Scenario sc;
   sc.name = "no_alloc";
   sc.initial = {-25 * kDeg, 0.3};
+  sc.initial_depth = 20;  // submerged for the whole run
   sc.reference = {25 * kDeg, 0.3};
   sc.loop.duration = 20;
   sc.loop.sample_time = 1e-3;

@@ -17,11 +17,15 @@ struct EnvelopeLimits {
   /// |alpha| bound [rad]: the linear lift / quadratic drag polar is not valid beyond it.
   double alpha_max = 0.35;
   double r_p1_max = std::numeric_limits<double>::infinity();  ///< moving-mass rail |r_p1| [m]
+  /// The water column: the glider must stay below the sea surface (z >= 0, depth down positive)
+  /// and above the sea floor (z < sea_floor) [m].
+  double sea_floor = std::numeric_limits<double>::infinity();
 
   [[nodiscard]] Status validate() const noexcept {
     if (!std::isfinite(v1_min)) return Error{"v1_min", "must be finite", v1_min};
     if (!(alpha_max > 0)) return Error{"alpha_max", "must be > 0", alpha_max};
     if (!(r_p1_max > 0)) return Error{"r_p1_max", "must be > 0 (inf: no rail)", r_p1_max};
+    if (!(sea_floor > 0)) return Error{"sea_floor", "must be > 0 (inf: none)", sea_floor};
     return Ok{};
   }
 };
@@ -48,6 +52,14 @@ inline EnvelopeCheck check_envelope(const EnvelopeLimits& lim,
     c.inside = false;
     std::snprintf(c.reason, sizeof c.reason, "|r_p1| = %.4g m beyond the rail %g", std::abs(r_p1),
                   lim.r_p1_max);
+  } else if (!(x[state::z] >= 0)) {
+    c.inside = false;
+    std::snprintf(c.reason, sizeof c.reason, "surfaced: z = %.4g m above the sea surface",
+                  x[state::z]);
+  } else if (!(x[state::z] < lim.sea_floor)) {
+    c.inside = false;
+    std::snprintf(c.reason, sizeof c.reason, "z = %.4g m at the sea floor (%g m)", x[state::z],
+                  lim.sea_floor);
   }
   return c;
 }

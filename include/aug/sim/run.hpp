@@ -39,6 +39,7 @@ inline Manoeuvre manoeuvre(const Scenario& sc) {
   if (!xr) throw std::invalid_argument("reference: " + to_message(xr.error()));
   Manoeuvre m;
   m.x0 = x0.value().state();
+  m.x0[state::z] = sc.initial_depth;
   m.ref.pitch.theta_d = xr.value().theta;
   m.ref.buoyancy.m_b_d = xr.value().m_b;
   return m;

@@ -47,8 +47,9 @@ struct CascadeSpec {
 struct Scenario {
   std::string name;
   std::string description;
-  GlideSpec initial{};    ///< the run starts in this trim of the plant (steady flight)
-  GlideSpec reference{};  ///< references (theta_d, m_b_d): this trim of the model, from t = 0
+  GlideSpec initial{};       ///< the run starts in this trim of the plant (steady flight)
+  double initial_depth = 0;  ///< ... at this depth z [m], down positive
+  GlideSpec reference{};     ///< references (theta_d, m_b_d): this trim of the model, from t = 0
   bool reference_clipped = false;  ///< the asked-for trim was beyond reach: the nearest is flown
   /// theta_d(t) shaped from the initial to the reference pitch (else a step at t = 0).
   bool shape_pitch = true;
