@@ -175,11 +175,14 @@ class SuperTwistingState {
       p = -g.k1 * phi1(s, g.k3);
       z_next = z_ - dt * g.k2 * phi2(s, g.k3);
     }
-    // The explicit scheme outputs with z_k, the implicit one with z_{k+1}.
-    const Saturation sat = limits_.classify(p + (is_implicit ? z_next : z_));
+    // The explicit scheme outputs with z_k, the implicit one with its solution z_{k+1} (the
+    // output it asks for, clamped to the limits below, even when conditional integration then
+    // keeps z: in the dead zone p = 0 and the whole step, -s/h, is in z_{k+1}; the blocked z
+    // would leave v = z_k, e.g. 0, and s would stay where it is under a saturated output).
+    const Scalar v = p + (is_implicit ? limits_.clamp_z(z_next) : z_);
+    const Saturation sat = limits_.classify(v);
     if (OutputLimits<Scalar>::blocks(sat, z_next - z_)) z_next = z_;  // conditional integration
     z_next = limits_.clamp_z(z_next);
-    const Scalar v = p + (is_implicit ? z_next : z_);
     const Scalar out = limits_.clamp_output(v);
     if (!aug::detail::is_finite(z_next) || !aug::detail::is_finite(out)) {
       return hold(Fault::non_finite_result);
