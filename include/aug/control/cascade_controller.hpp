@@ -21,6 +21,15 @@
 // inner_bounds (buoyancy_bounds), the loop's bounds g1(x), g2(x) are evaluated at the measured
 // state every sample (sampled and continuous forms), so its gains k1(t,x), k2(t,x) follow the
 // state-dependent bound of delta1 (delta2) (disturbance_bound_model.hpp).
+//
+// Multi-rate (sampled form only; docs/cascade.md "Multi-rate"): with outer_decimation = N the
+// outer pitch loop, the buoyancy loop and the compensator xi run at every N-th update (the
+// autopilot, e.g. 4 Hz), with their step N dt; between those samples r_c, u_b and xi are held
+// (zero-order hold). The command filter and the inner mass-position loop (the mass servo) run at
+// every update with dt. xi decays over the outer step; its forcing D (r_p1 - r_c) - g1 w1_nominal
+// is averaged over the outer interval's fast samples (D, g1 of the outer sample), so its
+// integral over the interval is the fast-rate one. N = 1 is the single-rate controller, bit for
+// bit. continuous() is the continuous-time law and knows no sample times.
 
 #include <Eigen/Core>
 #include <limits>
@@ -49,6 +58,10 @@ struct CascadeParams {
   /// ControlSample::saturated [s] (infinity: never).
   Scalar saturation_time = Scalar(5);
   GliderParameters<Scalar> nominal{};  ///< the controller's own model copy
+  /// Updates per outer sample (>= 1): the outer pitch loop, the buoyancy loop and xi run at every
+  /// N-th update() with step N dt and are held in between; the command filter and the inner loop
+  /// run at every update (outer sample time = N x the update dt; scenario key outer_sample_time).
+  int outer_decimation = 1;
   /// State-dependent perturbation bounds of the inner loop (where delta1 enters) and of the
   /// buoyancy loop (delta2), added to that loop's constant variable-gain bounds. Inactive (all
   /// zero) by default; an active model needs Algorithm::variable_gain in its loop.
@@ -68,6 +81,9 @@ struct CascadeParams {
       return Error{"r_p1_max", "rail must be positive and finite", static_cast<double>(r_p1_max)};
     if (!(w1_max > Scalar(0)))
       return Error{"w1_max", "must be > 0 (infinity for no limit)", static_cast<double>(w1_max)};
+    if (!(outer_decimation >= 1))
+      return Error{"outer_decimation", "must be a whole number >= 1 (updates per outer sample)",
+                   static_cast<double>(outer_decimation)};
     if (!(saturation_time > Scalar(0)))
       return Error{"saturation_time", "must be > 0 (infinity: never)",
                    static_cast<double>(saturation_time)};
@@ -114,14 +130,15 @@ class CascadeController {
     return c;
   }
 
-  /// Sampled form. The filter starts at the measured mass position on the first update.
+  /// Sampled form. The filter starts at the measured mass position on the first update. With
+  /// outer_decimation N > 1 the outer and buoyancy loops and xi run at every N-th accepted update
+  /// (the first included) with step N dt and hold r_c, u_b and xi in between (see the header).
   [[nodiscard]] ControlSample<Scalar> update(const State& x, const GliderReference<Scalar>& ref,
                                              Scalar dt,
                                              const KnownDisturbance<Scalar>& d = {}) noexcept {
     ControlSample<Scalar> out;
     out.z1 = outer_.z();
     out.z2 = buoyancy_.z();
-    Outer o;
     if (!finite_inputs(x, ref) || !aug::detail::is_finite(dt) || !(dt > Scalar(0))) {
       fault_ = true;
       return hold(out);
@@ -130,30 +147,58 @@ class CascadeController {
       filter_state_ = {x[state::r_p1], Scalar(0)};
       started_ = true;
     }
-    outer_equivalent(x, ref.pitch, o);
-    Scalar v_outer{}, v_inner{};
-    if (!outer_.step(o.s1 - xi_, dt, outer_limits(o), v_outer)) return hold(out);
-    const Scalar r_c = o.r_command(v_outer);
+    const int N = p_.outer_decimation;
+    const bool outer_sample = phase_ == 0, last_of_interval = phase_ == N - 1;
+    const Scalar dt_outer = N == 1 ? dt : Scalar(N) * dt;
+    Scalar v_inner{}, u_b = last_u_[input::u_b];
+    if (outer_sample) {
+      Outer o;
+      outer_equivalent(x, ref.pitch, o);
+      Scalar v_outer{};
+      if (!outer_.step(o.s1 - xi_, dt_outer, outer_limits(o), v_outer)) return hold(out);
+      held_outer_ = o;
+      r_c_ = o.r_command(v_outer);
+      r_p1_sum_ = Scalar(0);
+      u_eq_sum_ = Scalar(0);
+    }
+    const Scalar r_c = r_c_;
     const Inner in = inner_equivalent(x, filter_state_, r_c);
     PerturbationBounds<Scalar> inner_b{}, buoyancy_b{};
     if (!inner_.step(in.s_r, dt, inner_limits(in.u_eq), v_inner, inner_bounds_at(x, inner_b)))
       return hold(out);
     const Scalar w1 = in.u_eq + v_inner;
-    xi_ += dt * xi_rate(o, r_c, in.u_eq, xi_);  // explicit Euler, like z1
+    r_p1_sum_ += x[state::r_p1];
+    u_eq_sum_ += in.u_eq;
+    if (last_of_interval) {
+      // xi over the outer step (explicit Euler, like z1), its forcing averaged over the interval.
+      Outer mean = held_outer_;
+      mean.r_p1 = N == 1 ? x[state::r_p1] : r_p1_sum_ / Scalar(N);
+      const Scalar u_eq_mean = N == 1 ? in.u_eq : u_eq_sum_ / Scalar(N);
+      xi_ += dt_outer * xi_rate(mean, r_c, u_eq_mean, xi_);
+    }
     filter_state_ = filter_.step(filter_state_, r_c, dt);
+    if (outer_sample)
+      u_b = buoyancy_.update(x[state::m_b], ref.buoyancy, dt_outer, d.delta2,
+                             buoyancy_bounds_at(x, buoyancy_b));
     out.u[input::w1] = w1;
-    out.u[input::u_b] = buoyancy_.update(x[state::m_b], ref.buoyancy, dt, d.delta2,
-                                         buoyancy_bounds_at(x, buoyancy_b));
-    out.s1 = o.s1;
-    out.s2 = buoyancy_.last().s2;
+    out.u[input::u_b] = u_b;
+    // The sliding variables now (the outer loops saw them at their last sample).
+    out.s1 = outer_sample ? held_outer_.s1
+                          : p_.c1 * (x[state::theta] - ref.pitch.theta_d) +
+                                (x[state::omega2] - ref.pitch.theta_d_dot);
+    out.s2 = outer_sample ? buoyancy_.last().s2 : x[state::m_b] - ref.buoyancy.m_b_d;
     out.s_m = in.s_r;
     out.saturated = track_saturation(dt);
     out.held = buoyancy_.held();  // the buoyancy loop may refuse on its own (non-finite result)
     out.fault = fault();
     last_u_ = out.u;
     last_r_c_ = r_c;
+    phase_ = last_of_interval ? 0 : phase_ + 1;
     return out;
   }
+
+  /// Whether the next update() is an outer sample (the outer and buoyancy loops run).
+  bool next_is_outer_sample() const noexcept { return phase_ == 0; }
 
   /// Continuous form at integrals y = [z1, z2, z_r, r_ref, r_ref_dot, xi]; dy/dt into y_dot.
   [[nodiscard]] ControlSample<Scalar> continuous(
@@ -246,6 +291,10 @@ class CascadeController {
     fault_ = false;
     last_u_.setZero();
     last_r_c_ = Scalar(0);
+    r_c_ = Scalar(0);
+    held_outer_ = Outer{};
+    r_p1_sum_ = u_eq_sum_ = Scalar(0);
+    phase_ = 0;
     for (Scalar& t : at_limit_)
       t = Scalar(0);
     saturated_ = false;
@@ -368,6 +417,11 @@ class CascadeController {
   Scalar xi_{};
   GliderInput<Scalar> last_u_ = GliderInput<Scalar>::Zero();
   Scalar last_r_c_{};
+  // Multi-rate: the outer sample's model terms and command (held until the next outer sample),
+  // the interval's sums of r_p1 and u_eq (xi's forcing), the update's place in the interval.
+  Outer held_outer_{};
+  Scalar r_c_{}, r_p1_sum_{}, u_eq_sum_{};
+  int phase_ = 0;
   Scalar at_limit_[3] = {};
   bool saturated_ = false;
   bool started_ = false;
