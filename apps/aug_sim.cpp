@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
       "errors (bad option, unknown scenario, malformed scenario file, unwritable DIR)."};
   std::vector<std::string> scenarios;
   std::string controller = "all", mode, integrator, structure, out_dir = "out";
-  std::optional<double> sample_time, duration;
+  std::optional<double> sample_time, outer_sample_time, duration;
   int thin = 1;
   bool list = false, continue_past = false;
   app.add_option("--scenario", scenarios,
@@ -203,6 +203,9 @@ int main(int argc, char** argv) {
                  "'shaping', shaped when absent")
       ->check(CLI::IsMember({"shaped", "step"}));
   app.add_option("--sample-time", sample_time, "control sample time Ts [s] (default: the file's)");
+  app.add_option("--outer-sample-time", outer_sample_time,
+                 "the cascade's outer (pitch and buoyancy) sample time [s], a whole multiple of "
+                 "Ts; the mass loop runs at Ts (default: the file's outer_sample_time)");
   app.add_option("--duration", duration, "simulated time [s] (default: the file's)");
   app.add_option("--out", out_dir, "output folder DIR")->capture_default_str();
   app.add_option("--thin", thin, "write every N-th row of the traces (metrics use all rows)")
@@ -265,6 +268,12 @@ int main(int argc, char** argv) {
       if (!integrator.empty()) sc.integrator = *sim::parse_name<sim::Integrator>(integrator);
       if (!pitch_reference.empty()) sc.shape_pitch = pitch_reference == "shaped";
       if (sample_time) sc.loop.sample_time = *sample_time;
+      if (outer_sample_time) sc.outer_sample_time = *outer_sample_time;
+      if (const Result<int> n = sim::outer_decimation(sc); !n)
+        throw std::invalid_argument("outer sample time " + std::to_string(n.error().value) +
+                                    " s (outer_sample_time / --outer-sample-time) must be a "
+                                    "whole multiple >= 1 of the sample time " +
+                                    std::to_string(sc.loop.sample_time) + " s");
       if (duration) sc.loop.duration = *duration;
       sc.loop.continue_past_envelope = continue_past;
       if (const Status st = sc.loop.validate(); !st)

@@ -233,6 +233,7 @@ inline control::AlgorithmParams<double> read_algorithm(
     control::DisturbanceBoundModel<double>* bounds = nullptr) {
   control::AlgorithmParams<double> a;
   a.kind = kind;
+  disc = s.choice("discretisation", disc);  // a loop may override its table's discretisation
   const double z_max = s.positive("z_max", std::numeric_limits<double>::infinity());
   switch (kind) {
     case control::Algorithm::stw:
@@ -450,6 +451,13 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   auto& loop = sc.loop;
   loop.duration = top.positive("duration", 60.0);
   loop.sample_time = top.positive("sample_time", 1e-3);
+  // The cascade's outer (pitch, buoyancy) sample time: a whole multiple of sample_time; absent:
+  // 0, the sample time (also when --sample-time changes it).
+  if (top.has("outer_sample_time")) sc.outer_sample_time = top.positive("outer_sample_time", 0);
+  if (const Result<int> n = sim::outer_decimation(sc); !n)
+    top.fail("outer_sample_time", "must be a whole multiple >= 1 of sample_time (" +
+                                      std::to_string(loop.sample_time) + " s), got " +
+                                      std::to_string(sc.outer_sample_time) + " s");
   loop.mode = top.choice("mode", sim::Mode::sampled);
   sc.integrator = top.choice("integrator", sim::Integrator::rk4);
   const double substeps = top.number("rk4_substeps", 1);

@@ -463,3 +463,53 @@ TEST_CASE("scenario files: a bad event is refused naming its key", "[apps][scena
   CHECK(msg.find("key 'events[1].value' (line 27): the plant it makes is invalid: m_f1 = -1") !=
         std::string::npos);
 }
+
+namespace {
+// The minimal fixture with `top` as its first top-level lines.
+fs::path minimal_with_top(const std::string& top) {
+  std::ifstream in(kFixtures / "minimal.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path p = fs::temp_directory_path() / "aug_test_outer_sample_time.toml";
+  std::ofstream(p) << top << "\n" << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("scenario files: outer_sample_time is a whole multiple of sample_time",
+          "[apps][scenario][multirate]") {
+  const auto absent = read_scenario_file(kFixtures / "minimal.toml");
+  CHECK(aug::sim::outer_decimation(absent).value() == 1);
+  const auto sc = read_scenario_file(minimal_with_top("outer_sample_time = 0.25"));
+  CHECK(aug::sim::outer_decimation(sc).value() == 250);
+  for (const char* bad : {"outer_sample_time = 0.0015", "outer_sample_time = 0.0005",
+                          "sample_time = 0.003\nouter_sample_time = 0.25"}) {
+    const auto p = minimal_with_top(bad);
+    const std::string msg = error_reading(p);
+    INFO(msg);
+    CHECK(starts_with(msg, p.string() + ": key 'outer_sample_time' (line "));
+    CHECK(msg.find("whole multiple") != std::string::npos);
+  }
+  CHECK(starts_with(error_reading(minimal_with_top("outer_sample_time = -1")),
+                    minimal_with_top("outer_sample_time = -1").string() +
+                        ": key 'outer_sample_time' (line 1): must be > 0"));
+}
+
+TEST_CASE("closed loop: the shipped cascades fly at the 0.25 s outer sample time",
+          "[apps][scenario][multirate]") {
+  // RK4, 60 s: every cascade of every shipped scenario completes, pitch sse <= 0.05 deg.
+  for (const auto& file : shipped_scenarios()) {
+    const auto sc = read_scenario_file(file);
+    CHECK(sc.outer_sample_time == 0.25);
+    REQUIRE(aug::sim::outer_decimation(sc).value() == 250);
+    for (const auto& spec : sc.cascades) {
+      INFO(file.stem().string() << " " << spec.name);
+      auto s = sc;
+      s.integrator = aug::sim::Integrator::rk4;
+      s.structure = aug::sim::Structure::cascade;
+      const auto out = aug::sim::run(s, spec.name, [](const aug::sim::TraceRow&) {});
+      INFO("reason: " << out.result.reason);
+      CHECK(out.result.status == RunStatus::ok);
+      CHECK(out.metrics.theta_sse <= 0.05 * kDeg);
+    }
+  }
+}

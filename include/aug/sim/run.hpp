@@ -124,7 +124,11 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
     return detail::fly_shaped(sc, loop, o, record);
   }
   const CascadeSpec& spec = detail::find_spec(sc.cascades, name);
-  const auto created = control::CascadeController<double>::create(spec.params);
+  control::CascadeParams<double> params = spec.params;
+  const Result<int> decimation = outer_decimation(sc);  // the outer loop's rate (multi-rate)
+  if (!decimation) throw std::invalid_argument(to_message(decimation.error()));
+  params.outer_decimation = decimation.value();
+  const auto created = control::CascadeController<double>::create(params);
   if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
   auto loop = created.value();
   return detail::fly_shaped(sc, loop, o, record);

@@ -2,6 +2,7 @@
 // A scenario as data: where the glide starts, what it is asked to do, the world it flies in and
 // the controllers to compare (read from data/scenarios/*.toml by the apps).
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ struct Scenario {
   /// unless the scenario says otherwise.
   GliderParameters<double> model{};
   ClosedLoopOptions loop{};
+  /// The cascade's outer (pitch and buoyancy) sample time [s]; 0: loop.sample_time (single
+  /// rate). A whole multiple of loop.sample_time (outer_decimation()).
+  double outer_sample_time = 0;
   Integrator integrator = Integrator::rk4;
   Estimator estimator = Estimator::none;
   CvodeOptions cvode{};
@@ -78,5 +82,16 @@ struct Scenario {
     return names;
   }
 };
+
+/// The cascade's updates per outer sample, outer_sample_time / sample_time: a whole number >= 1
+/// within 1e-9 relative, else an Error naming outer_sample_time.
+inline Result<int> outer_decimation(const Scenario& sc) noexcept {
+  const double Ts = sc.loop.sample_time;
+  const double To = sc.outer_sample_time > 0 ? sc.outer_sample_time : Ts;
+  const double n = std::round(To / Ts);
+  if (!(std::isfinite(To) && n >= 1 && n <= 1e9 && std::abs(n * Ts - To) <= 1e-9 * To))
+    return Error{"outer_sample_time", "must be a whole multiple >= 1 of sample_time", To};
+  return int(n);
+}
 
 }  // namespace aug::sim
