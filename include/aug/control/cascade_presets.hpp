@@ -6,9 +6,11 @@
 
 namespace aug::control {
 
-/// The cascade as designed in docs/cascade.md (= data/scenarios/nominal.toml [cascade.*] and
-/// [actuators], the mass commanded within 90 % of its 0.1 m rail). VGSTW gains; the STW
-/// baseline drops the linear terms (k3 = 0, k2 / 2).
+/// The single-rate cascade as designed in docs/cascade.md (every loop at the update dt,
+/// outer_decimation = 1; [actuators] of data/scenarios/nominal.toml, the mass commanded within
+/// 90 % of its 0.1 m rail). VGSTW gains; the STW baseline drops the linear terms (k3 = 0, k2 / 2).
+/// The shipped scenarios fly the multi-rate retune instead (outer_sample_time = 0.25 s: k_xi = 2,
+/// outer k1 0.5 (VGSTW) / 0.3, k2 0.01 (STW), implicit buoyancy; docs/cascade.md "Multi-rate").
 template <class Scalar>
 CascadeParams<Scalar> designed_cascade(Algorithm kind) noexcept {
   const bool vgstw = kind != Algorithm::stw;
