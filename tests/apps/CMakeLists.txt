@@ -67,6 +67,9 @@ if(TARGET aug_sim)
     COMMAND ${sim} --list)
   aug_add_cli_test(apps_sim_unknown_option EXIT 2 STDERR "--bogus" COMMAND ${sim} --bogus)
   aug_add_cli_test(apps_sim_no_scenario EXIT 2 STDERR "--scenario is required" COMMAND ${sim})
+  aug_add_cli_test(apps_sim_outer_sample_time_not_multiple EXIT 2
+    STDERR "--outer-sample-time.*must be a whole multiple"
+    COMMAND ${sim} --scenario nominal --outer-sample-time 0.0015 --duration 0.01)
   aug_add_cli_test(apps_sim_unknown_scenario EXIT 2
     STDERR "unknown scenario 'no_such_scenario' \\(known:[^)]* nominal "
     COMMAND ${sim} --scenario no_such_scenario --out ${sim_scratch}/usage)
