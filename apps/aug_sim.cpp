@@ -269,15 +269,15 @@ int main(int argc, char** argv) {
       if (!pitch_reference.empty()) sc.shape_pitch = pitch_reference == "shaped";
       if (sample_time) sc.loop.sample_time = *sample_time;
       if (outer_sample_time) sc.outer_sample_time = *outer_sample_time;
+      if (duration) sc.loop.duration = *duration;
+      sc.loop.continue_past_envelope = continue_past;
+      if (const Status st = sc.loop.validate(); !st)
+        throw std::invalid_argument(to_message(st.error()));
       if (const Result<int> n = sim::outer_decimation(sc); !n)
         throw std::invalid_argument("outer sample time " + std::to_string(n.error().value) +
                                     " s (outer_sample_time / --outer-sample-time) must be a "
                                     "whole multiple >= 1 of the sample time " +
                                     std::to_string(sc.loop.sample_time) + " s");
-      if (duration) sc.loop.duration = *duration;
-      sc.loop.continue_past_envelope = continue_past;
-      if (const Status st = sc.loop.validate(); !st)
-        throw std::invalid_argument(to_message(st.error()));
       if (sc.loop.mode == sim::Mode::continuous && sc.integrator == sim::Integrator::cvode)
         throw std::invalid_argument(
             "continuous mode needs --integrator rk4: CVODE must not integrate sign() (use "
