@@ -548,3 +548,55 @@ TEST_CASE("no shipped scenario flies above the sea surface", "[apps][scenario][s
   CHECK(std::string(out.result.reason).find("surfaced: z = ") ==
         0 + std::string("envelope: ").size());
 }
+
+namespace {
+// The minimal fixture with `top` as its first top-level lines.
+fs::path minimal_with_top(const std::string& top) {
+  std::ifstream in(kFixtures / "minimal.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path p = fs::temp_directory_path() / "aug_test_outer_sample_time.toml";
+  std::ofstream(p) << top << "\n" << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("scenario files: outer_sample_time is a whole multiple of sample_time",
+          "[apps][scenario][multirate]") {
+  const auto absent = read_scenario_file(kFixtures / "minimal.toml");
+  CHECK(aug::sim::outer_decimation(absent).value() == 1);
+  const auto sc = read_scenario_file(minimal_with_top("outer_sample_time = 0.25"));
+  CHECK(aug::sim::outer_decimation(sc).value() == 250);
+  for (const char* bad : {"outer_sample_time = 0.0015", "outer_sample_time = 0.0005",
+                          "sample_time = 0.003\nouter_sample_time = 0.25"}) {
+    const auto p = minimal_with_top(bad);
+    const std::string msg = error_reading(p);
+    INFO(msg);
+    CHECK(starts_with(msg, p.string() + ": key 'outer_sample_time' (line "));
+    CHECK(msg.find("whole multiple") != std::string::npos);
+  }
+  CHECK(starts_with(error_reading(minimal_with_top("outer_sample_time = -1")),
+                    minimal_with_top("outer_sample_time = -1").string() +
+                        ": key 'outer_sample_time' (line 1): must be > 0"));
+}
+
+TEST_CASE("closed loop: the 4 Hz autopilot design flies the three scenarios",
+          "[apps][scenario][multirate]") {
+  // RK4, 60 s, outer loops at 0.25 s and the mass loop at 1 ms: every cascade of the three
+  // *_4hz files completes, pitch sse <= 0.05 deg.
+  for (const char* stem : {"nominal_4hz", "disturbance_4hz", "parameter_variation_4hz"}) {
+    const auto file = kScenarios / (std::string(stem) + ".toml");
+    const auto sc = read_scenario_file(file);
+    CHECK(sc.outer_sample_time == 0.25);
+    REQUIRE(aug::sim::outer_decimation(sc).value() == 250);
+    for (const auto& spec : sc.cascades) {
+      INFO(file.stem().string() << " " << spec.name);
+      auto s = sc;
+      s.integrator = aug::sim::Integrator::rk4;
+      s.structure = aug::sim::Structure::cascade;
+      const auto out = aug::sim::run(s, spec.name, [](const aug::sim::TraceRow&) {});
+      INFO("reason: " << out.result.reason);
+      CHECK(out.result.status == RunStatus::ok);
+      CHECK(out.metrics.theta_sse <= 0.05 * kDeg);
+    }
+  }
+}
