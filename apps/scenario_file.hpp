@@ -431,6 +431,67 @@ inline void check_reachable(Section& s, const GliderParameters<double>& plant, s
   s.fail("glide_angle", why + range + (allow_clip ? "" : " (or set clip = true)"));
 }
 
+/// [ocean]: the water's density in depth and time, the hull's volume, the vertical water velocity
+/// (docs/scenarios.md); absent: still water of density rho, the plant exactly as without it.
+inline void read_ocean(Section o, sim::Ocean& ocean, const std::string& file) {
+  ocean.rho_ref = o.positive("rho", ocean.rho_ref);
+  ocean.rho_surface = ocean.rho_ref;
+  ocean.profile = o.choice("profile", sim::DensityProfile::constant);
+  const bool thermocline = ocean.profile == sim::DensityProfile::thermocline;
+  if (thermocline || o.has("d_temperature")) {
+    ocean.rho_surface = o.positive("rho_surface", ocean.rho_surface);
+    ocean.d_rho = o.number("d_rho", ocean.d_rho);
+    ocean.z_c = o.number("z_c", ocean.z_c);
+    ocean.width = o.positive("width", ocean.width);
+  }
+  for (const char* key : {"rho_surface", "d_rho", "z_c", "width"})
+    if (!thermocline && o.has(key) && !o.has("d_temperature"))
+      o.fail(key, "only with profile = \"thermocline\" (or d_temperature)");
+  if (const toml::array* points = o.array_of_tables("density")) {
+    if (ocean.profile != sim::DensityProfile::table)
+      o.fail("density", "[[ocean.density]] points need profile = \"table\"");
+    int i = 0;
+    for (const auto& node : *points) {
+      Section p(*node.as_table(), "ocean.density[" + std::to_string(i++) + "]", file);
+      sim::DensityPoint pt;
+      pt.depth = p.number("depth", 0, true);
+      pt.rho = p.positive("rho", 0, true);
+      p.done();
+      ocean.table.push_back(pt);
+    }
+  }
+  ocean.change_rho = o.number("change_rho", 0);
+  ocean.change_start = o.number("change_start", 0);
+  ocean.change_duration = o.number("change_duration", 0);
+  ocean.compressibility = o.number("compressibility", 0);
+  ocean.thermal_expansion = o.number("thermal_expansion", 0);
+  ocean.d_temperature = o.number("d_temperature", 0);
+  if (o.has("vertical_velocity")) {
+    auto v = o.section("vertical_velocity");
+    auto& w = ocean.vertical;
+    w.amplitude = v.number("amplitude", 0, true);
+    w.wavelength = v.positive("wavelength", w.wavelength);
+    w.period = v.number("period", w.period);
+    if (v.has("phase_deg") && v.has("seed")) v.fail("seed", "give phase_deg or seed, not both");
+    w.phase = v.number("phase_deg", 0) * kDeg;
+    if (v.has("seed")) {
+      const double seed = v.number("seed", 0);
+      if (!(seed >= 0 && seed <= 9007199254740992.0 && seed == std::floor(seed)))
+        v.fail("seed", "must be a whole number >= 0");
+      w.phase = sim::seeded_phase(static_cast<std::uint64_t>(seed));
+    }
+    v.done();
+  }
+  if (const Status st = ocean.validate(); !st) {
+    const std::string field = st.error().field;  // "ocean.<key>[.<key>]"
+    const std::string key = field.substr(field.rfind('.') + 1);
+    if (field.rfind("ocean.vertical_velocity.", 0) == 0)
+      o.section("vertical_velocity").fail(key, to_message(st.error()));
+    o.fail(field.rfind("ocean.density", 0) == 0 ? "density" : key, to_message(st.error()));
+  }
+  o.done();
+}
+
 }  // namespace detail
 
 /// Reads and checks a scenario file. The scenario's name is the file's stem.
@@ -505,6 +566,7 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     loop.disturbance.omega = d.number("omega", loop.disturbance.omega);
     d.done();
   }
+  detail::read_ocean(top.section("ocean"), loop.ocean, file);
   if (const toml::array* events = top.array_of_tables("events")) {
     int i = 0;
     GliderParameters<double> plant_now = sc.plant;  // the plant as the events leave it

@@ -92,8 +92,9 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
         CHECK(res.status == RunStatus::ok);
         CHECK(res.samples == expected);
         CHECK(rows.back().t == Approx(0.2).margin(1e-12));
-        // It flew: the pitch started moving towards the climb reference.
-        CHECK(rows.back().x[aug::state::omega2] > 0);
+        // It flew: the pitch started moving towards the climb reference (a held glide holds).
+        if (sc.reference.glide_angle > sc.initial.glide_angle)
+          CHECK(rows.back().x[aug::state::omega2] > 0);
       }
     }
     if (sc.structure == aug::sim::Structure::cascade) CHECK_FALSE(sc.cascades.empty());

@@ -24,6 +24,14 @@ struct Accelerations {
   Scalar v3_dot;
 };
 
+/// Velocity of the water at the hull, in body axes [m/s] (docs/model.md, "Ocean"): the
+/// hydrodynamic forces act on the velocity through the water, v - water. Zero: still water.
+template <class Scalar>
+struct WaterVelocity {
+  Scalar u1 = Scalar(0);  ///< along body x
+  Scalar u3 = Scalar(0);  ///< along body z
+};
+
 /// Generalised forces of the equations of motion before the inertia coupling (docs/model.md).
 template <class Scalar>
 struct BodyForces {
@@ -64,7 +72,11 @@ class GliderModel {
   Scalar m3(const State& x) const noexcept { return p_.m_h + x[state::m_b] + p_.m_f3; }
 
   /// X1, X3, Y of docs/model.md: gravity, hydrodynamics and the Coriolis-like terms.
-  BodyForces<Scalar> body_forces(const State& x) const noexcept {
+  /// `water`: the water's velocity in body axes; lift, drag, the hydrodynamic moment and the
+  /// added-mass terms act on the velocity through the water (docs/model.md, "Ocean"). Zero
+  /// reproduces still water exactly.
+  BodyForces<Scalar> body_forces(const State& x,
+                                 const WaterVelocity<Scalar>& water = {}) const noexcept {
     using std::cos;
     using std::sin;
     const Scalar theta = x[state::theta], omega2 = x[state::omega2];
@@ -74,8 +86,9 @@ class GliderModel {
     const Scalar mass1 = m1(x), mass3 = m3(x), m_em0 = m_em(x);
     const auto& h = p_.hydro;
 
-    const Scalar V2 = v1 * v1 + v3 * v3;
-    const Scalar a = alpha(x);
+    const Scalar u1 = v1 - water.u1, u3 = v3 - water.u3;  // through the water
+    const Scalar V2 = u1 * u1 + u3 * u3;
+    const Scalar a = std::atan2(u3, u1);
     const Scalar L = (h.K_L0 + h.K_L * a) * V2;
     const Scalar D = (h.K_D0 + h.K_D * a * a) * V2;
     const Scalar M_DL2 =
@@ -86,7 +99,7 @@ class GliderModel {
     const Scalar P_p3 = m_p * (v3 - r_p1 * omega2);
     // sin/cos(alpha) straight from the velocity (alpha = atan2(v3, v1)); alpha = 0 at rest.
     const Scalar V = std::sqrt(V2);
-    const Scalar sa = V > Scalar(0) ? v3 / V : Scalar(0), ca = V > Scalar(0) ? v1 / V : Scalar(1);
+    const Scalar sa = V > Scalar(0) ? u3 / V : Scalar(0), ca = V > Scalar(0) ? u1 / V : Scalar(1);
     const Scalar st = sin(theta), ct = cos(theta);
 
     BodyForces<Scalar> f;
@@ -94,12 +107,20 @@ class GliderModel {
     f.X3 = mass1 * v1 * omega2 + P_p1 * omega2 + m_em0 * g * ct - L * ca - D * sa;
     f.Y = (mass3 - mass1) * v1 * v3 - (r_p1 * P_p1 + r_p3 * P_p3) * omega2 -
           m_p * g * (r_p1 * ct + r_p3 * st) + M_DL2;
+    if (water.u1 != Scalar(0) || water.u3 != Scalar(0)) {
+      // The added-mass parts of the Coriolis and Munk terms act on the velocity through the
+      // water (m_f1, m_f3); the hull's, the ballast's and the moving mass's on the ground's.
+      f.X1 += p_.m_f3 * water.u3 * omega2;
+      f.X3 -= p_.m_f1 * water.u1 * omega2;
+      f.Y += (p_.m_f3 - p_.m_f1) * (u1 * u3 - v1 * v3);
+    }
     return f;
   }
 
   /// Closed-form solution of the 3x3 inertia system for a moving-mass acceleration w1.
-  Accelerations<Scalar> accelerations(const State& x, Scalar w1) const noexcept {
-    const BodyForces<Scalar> f = body_forces(x);
+  Accelerations<Scalar> accelerations(const State& x, Scalar w1,
+                                      const WaterVelocity<Scalar>& water = {}) const noexcept {
+    const BodyForces<Scalar> f = body_forces(x, water);
     const Scalar omega2 = x[state::omega2];
     const Scalar r1 = x[state::r_p1], r1_dot = x[state::r_p1_dot];
     const Scalar mp = p_.m_p, r3 = p_.r_p3, J2 = p_.J2;
@@ -138,11 +159,13 @@ class GliderModel {
     return {accelerations(x, Scalar(0)).omega2_dot, g1};
   }
 
-  /// dx/dt for input u = [w1, u_b]; allocation-free.
-  State derivative(Scalar /*t*/, const State& x, const Input& u) const noexcept {
+  /// dx/dt for input u = [w1, u_b]; allocation-free. `water`: the water's velocity in body axes
+  /// (the hydrodynamics see v - water; the kinematics x_dot, z_dot are over ground).
+  State derivative(Scalar /*t*/, const State& x, const Input& u,
+                   const WaterVelocity<Scalar>& water = {}) const noexcept {
     using std::cos;
     using std::sin;
-    const Accelerations<Scalar> acc = accelerations(x, u[input::w1]);
+    const Accelerations<Scalar> acc = accelerations(x, u[input::w1], water);
     const Scalar theta = x[state::theta], v1 = x[state::v1], v3 = x[state::v3];
     State dx;
     dx[state::theta] = x[state::omega2];

@@ -13,6 +13,7 @@
 #include "aug/sim/closed_loop.hpp"
 #include "aug/sim/disturbance.hpp"
 #include "aug/sim/envelope.hpp"
+#include "aug/sim/ocean.hpp"
 #include "aug/sim/sensors.hpp"
 #include "aug/sim/trace.hpp"
 
@@ -26,6 +27,7 @@ struct GliderWorld {
   /// Tell the controller the disturbance (the paper's "known disturbance" variant only).
   bool disturbance_known_to_controller = false;
   SensorSet sensors{};  ///< what the controller receives (default: the exact state)
+  Ocean ocean{};        ///< density, hull volume and water velocity (default: still water)
 
   [[nodiscard]] Status validate() const noexcept {
     double previous_t = 0;
@@ -43,6 +45,7 @@ struct GliderWorld {
         return Error{"events.hydro_factor", "must be > 0", e.hydro_factor};
     }
     if (const Status st = sensors.validate(); !st) return st;
+    if (const Status st = ocean.validate(); !st) return st;
     if (!std::isfinite(disturbance.a1))
       return Error{"disturbance.a1", "must be finite", disturbance.a1};
     if (!std::isfinite(disturbance.a2))
@@ -83,6 +86,12 @@ struct has_x_used : std::false_type {};
 template <class Sample>
 struct has_x_used<Sample, std::void_t<decltype(std::declval<const Sample&>().x_used)>>
     : std::true_type {};
+/// A guided controller's sample (aug/control/guided_controller.hpp): the references it flew.
+template <class Sample, class = void>
+struct has_guidance : std::false_type {};
+template <class Sample>
+struct has_guidance<Sample, std::void_t<decltype(std::declval<const Sample&>().z_dot_command)>>
+    : std::true_type {};
 }  // namespace detail
 
 class GliderPlant {
@@ -108,6 +117,7 @@ class GliderPlant {
 
   /// Events due at t change the plant's parameters (in list order; ParameterEvent::applied).
   void apply_events(double t) noexcept {
+    t_ = t;  // the sample's time (check() sees the water at it)
     const auto& ev = world_->events;
     while (next_event_ < ev.size() && ev[next_event_].t <= t + 1e-12) {
       model_ = GliderModel<double>(ev[next_event_].applied(model_.parameters(), initial_));
@@ -116,7 +126,31 @@ class GliderPlant {
   }
 
   State derivative(double t, const State& x, const Input& u) const noexcept {
-    return model_.derivative(t, x, u + world_->disturbance.input(t, x));
+    const Input ud = u + world_->disturbance.input(t, x);
+    if (!world_->ocean.active()) return model_.derivative(t, x, ud);
+    return model_at(t, x).derivative(t, x, ud, water(t, x));
+  }
+
+  /// The plant's model with the displaced-fluid mass of the ocean at (t, z) (Ocean::m_df).
+  GliderModel<double> model_at(double t, const State& x) const noexcept {
+    if (!world_->ocean.active()) return model_;
+    GliderParameters<double> p = model_.parameters();
+    p.m_df = world_->ocean.m_df(p.m_df, t, x[state::z], p.g);
+    return GliderModel<double>(p);
+  }
+  /// The water's velocity at (t, z) in the hull's body axes.
+  WaterVelocity<double> water(double t, const State& x) const noexcept {
+    const Ocean& o = world_->ocean;
+    if (o.vertical.amplitude == 0) return {};
+    return Ocean::in_body(o.w(t, x[state::z]), x[state::theta]);
+  }
+  /// x with (v1, v3) through the water: what the hydrodynamics and the envelope see.
+  State through_water(double t, const State& x) const noexcept {
+    const WaterVelocity<double> w = water(t, x);
+    State xw = x;
+    xw[state::v1] -= w.u1;
+    xw[state::v3] -= w.u3;
+    return xw;
   }
   Input disturbance(double t, const State& x) const noexcept {
     return Input(world_->disturbance.delta1(t, x), world_->disturbance.delta2(t, x));
@@ -125,7 +159,10 @@ class GliderPlant {
     if (!world_->disturbance_known_to_controller) return {};
     return {d[input::w1], d[input::u_b]};
   }
-  EnvelopeCheck check(const State& x) const noexcept { return check_envelope(world_->envelope, x); }
+  /// Inside the envelope, with the velocity through the water (of the last apply_events time).
+  EnvelopeCheck check(const State& x) const noexcept {
+    return check_envelope(world_->envelope, through_water(t_, x));
+  }
 
   template <class Sample>
   TraceRow row(double t, const State& x, const Reference& ref, const Sample& cs,
@@ -137,15 +174,25 @@ class GliderPlant {
       r.x_seen = cs.x_used;  // an estimator's state: what the control law used
     else
       r.x_seen = seen_valid_ ? seen_ : x;
-    r.m_em = model_.m_em(x);
-    r.alpha = GliderModel<double>::alpha(x);
-    r.xi = GliderModel<double>::xi(x);
-    r.V = GliderModel<double>::speed(x);
+    const GliderModel<double> model = model_at(t, x);
+    const State xw = through_water(t, x);  // alpha, xi, V: through the water
+    r.m_em = model.m_em(x);
+    r.alpha = GliderModel<double>::alpha(xw);
+    r.xi = GliderModel<double>::xi(xw);
+    r.V = GliderModel<double>::speed(xw);
     r.theta_ref = ref.pitch.theta_d;
     r.theta_target = ref.pitch.theta_d;  // a shaped run's recorder sets the trim's pitch
     State xr = x;
     xr[state::m_b] = ref.buoyancy.m_b_d;
-    r.m_em_ref = model_.m_em(xr);
+    if constexpr (detail::has_guidance<Sample>::value) {
+      xr[state::m_b] = cs.m_b_d_used;  // the guidance's ballast reference
+      r.z_dot_ref = cs.z_dot_command;
+    }
+    r.m_em_ref = model.m_em(xr);
+    r.rho = world_->ocean.active() ? world_->ocean.rho(t, x[state::z]) : world_->ocean.rho_ref;
+    r.m_df = model.parameters().m_df;
+    r.w_water = world_->ocean.w(t, x[state::z]);
+    r.z_dot = -x[state::v1] * std::sin(x[state::theta]) + x[state::v3] * std::cos(x[state::theta]);
     r.w1 = cs.u[input::w1];
     r.u_b = cs.u[input::u_b];
     r.delta1 = d[input::w1];
@@ -167,6 +214,7 @@ class GliderPlant {
   State seen_ = State::Zero();
   bool seen_valid_ = false;
   std::size_t next_event_ = 0;
+  double t_ = 0;
 };
 
 /// The glider closed loop from plant parameters and options (builds the GliderPlant).

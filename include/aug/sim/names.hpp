@@ -46,6 +46,12 @@ struct EnumNames<Structure> {
       {{Structure::cascade, "cascade"}, {Structure::paper, "paper"}}};
 };
 template <>
+struct EnumNames<DensityProfile> {
+  static constexpr NameList<DensityProfile, 3> list{{{DensityProfile::constant, "constant"},
+                                                     {DensityProfile::thermocline, "thermocline"},
+                                                     {DensityProfile::table, "table"}}};
+};
+template <>
 struct EnumNames<CvodeMethod> {
   static constexpr NameList<CvodeMethod, 2> list{
       {{CvodeMethod::bdf, "bdf"}, {CvodeMethod::adams, "adams"}}};

@@ -30,8 +30,8 @@ struct Manoeuvre {
   control::GliderReference<double> ref{};
 };
 
-/// The start state is the plant's trim (the vehicle starts in steady flight); the references
-/// are the model's trim (what the autopilot computes from the model it knows).
+/// The start state is the plant's trim (the vehicle starts in steady flight through the water);
+/// the references are the model's trim (what the autopilot computes from the model it knows).
 inline Manoeuvre manoeuvre(const Scenario& sc) {
   const auto x0 = compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed);
   const auto xr = compute_trim(sc.model, sc.reference.glide_angle, sc.reference.speed);
@@ -39,6 +39,11 @@ inline Manoeuvre manoeuvre(const Scenario& sc) {
   if (!xr) throw std::invalid_argument("reference: " + to_message(xr.error()));
   Manoeuvre m;
   m.x0 = x0.value().state();
+  // In moving water the trim is flown through the water: over ground the water's velocity adds.
+  const WaterVelocity<double> w =
+      Ocean::in_body(sc.loop.ocean.w(0.0, m.x0[state::z]), m.x0[state::theta]);
+  m.x0[state::v1] += w.u1;
+  m.x0[state::v3] += w.u3;
   m.ref.pitch.theta_d = xr.value().theta;
   m.ref.buoyancy.m_b_d = xr.value().m_b;
   return m;

@@ -4,6 +4,7 @@
 // plot tool all come from `Columns<TraceRow>::list`. Adding a column is one line there.
 
 #include <array>
+#include <limits>
 
 #include "aug/model/state.hpp"
 #include "aug/sim/columns.hpp"
@@ -24,12 +25,18 @@ struct TraceRow {
   double z1 = 0, z2 = 0;          ///< super-twisting integrals of the pitch and buoyancy loops
   double s_m = 0;                 ///< inner mass-position surface of the cascade [m/s]
   double saturated = 0;           ///< 1 once an actuator sat at its limit too long, else 0
+  // The ocean (aug/sim/ocean.hpp) and the vertical speed.
+  double rho = 1025;   ///< water density at the hull [kg/m^3]
+  double m_df = 0;     ///< displaced-fluid mass the plant sees [kg]
+  double w_water = 0;  ///< vertical water velocity at the hull, down positive [m/s]
+  double z_dot = 0;    ///< depth rate over ground, down positive [m/s]
+  double z_dot_ref = std::numeric_limits<double>::quiet_NaN();  ///< guidance command [m/s]
 };
 
 template <>
 struct Columns<TraceRow> {
   using R = TraceRow;
-  static constexpr std::array<Column<R>, 35> list{{
+  static constexpr std::array<Column<R>, 40> list{{
       {"t", "s", "time", [](const R& r) { return r.t; }},
       {"theta", "rad", "pitch angle", [](const R& r) { return r.x[state::theta]; }},
       {"omega2", "rad/s", "pitch rate", [](const R& r) { return r.x[state::omega2]; }},
@@ -41,9 +48,9 @@ struct Columns<TraceRow> {
       {"x", "m", "horizontal position", [](const R& r) { return r.x[state::x]; }},
       {"z", "m", "depth (down positive)", [](const R& r) { return r.x[state::z]; }},
       {"m_em", "kg", "net buoyancy, heavy positive", [](const R& r) { return r.m_em; }},
-      {"alpha", "rad", "angle of attack", [](const R& r) { return r.alpha; }},
-      {"xi", "rad", "glide angle", [](const R& r) { return r.xi; }},
-      {"V", "m/s", "speed", [](const R& r) { return r.V; }},
+      {"alpha", "rad", "angle of attack (through the water)", [](const R& r) { return r.alpha; }},
+      {"xi", "rad", "glide angle through the water", [](const R& r) { return r.xi; }},
+      {"V", "m/s", "speed through the water", [](const R& r) { return r.V; }},
       {"theta_ref", "rad", "pitch reference theta_d the controller tracks",
        [](const R& r) { return r.theta_ref; }},
       {"m_em_ref", "kg", "net-buoyancy reference", [](const R& r) { return r.m_em_ref; }},
@@ -82,6 +89,14 @@ struct Columns<TraceRow> {
       {"m_b_seen", "kg", "ballast mass the control law used",
        [](const R& r) { return r.x_seen[state::m_b]; }},
       {"z_seen", "m", "depth the control law used", [](const R& r) { return r.x_seen[state::z]; }},
+      {"rho", "kg/m^3", "water density at the hull", [](const R& r) { return r.rho; }},
+      {"m_df", "kg", "displaced-fluid mass the plant sees (density x hull volume)",
+       [](const R& r) { return r.m_df; }},
+      {"w_water", "m/s", "vertical water velocity at the hull, down positive",
+       [](const R& r) { return r.w_water; }},
+      {"z_dot", "m/s", "depth rate over ground, down positive", [](const R& r) { return r.z_dot; }},
+      {"z_dot_ref", "m/s", "depth-rate command of the guidance loop (nan without guidance)",
+       [](const R& r) { return r.z_dot_ref; }},
   }};
 };
 
