@@ -310,8 +310,9 @@ int main(int argc, char** argv) {
   print_table(runs);
   std::printf("traces and metrics.csv written to %s\n", out_dir.c_str());
   const bool all_ok = std::all_of(runs.begin(), runs.end(), [](const RunRecord& r) {
-    // A saturated run completed: its status warns, the exit code does not fail it.
-    return r.result.status == sim::RunStatus::ok || r.result.status == sim::RunStatus::saturated;
+    // A saturated or stalled run completed: its status warns, the exit code does not fail it.
+    return r.result.status == sim::RunStatus::ok || r.result.status == sim::RunStatus::saturated ||
+           r.result.status == sim::RunStatus::stalled;
   });
   return all_ok ? 0 : kExitRunFailed;
 }

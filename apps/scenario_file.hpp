@@ -492,6 +492,34 @@ inline void read_ocean(Section o, sim::Ocean& ocean, const std::string& file) {
   o.done();
 }
 
+/// [stall] (speed_fraction, time) and [guidance] (vertical-speed guidance; off unless given).
+inline void read_stall_and_guidance(Section& top, sim::Scenario& sc, const Actuators& act) {
+  {
+    auto st = top.section("stall");
+    sc.stall_speed_fraction = st.positive("speed_fraction", sc.stall_speed_fraction);
+    if (!(sc.stall_speed_fraction < 1)) st.fail("speed_fraction", "must be in (0, 1)");
+    sc.stall_time = st.positive("time", sc.stall_time);
+    st.done();
+  }
+  if (!top.has("guidance")) return;
+  auto g = top.section("guidance");
+  auto& p = sc.guidance;
+  const double v = g.positive("vertical_speed", 0, true);
+  p.z_dot_command = sc.reference.glide_angle < 0 ? v : -v;  // down positive: a dive sinks
+  p.k_p = g.number("k_p", p.k_p);
+  p.k_i = g.number("k_i", p.k_i);
+  p.tau = g.number("tau", p.tau);
+  p.delta_max = g.positive("delta_max", p.delta_max);
+  p.m_b_min = act.m_b_min;
+  p.m_b_max = act.m_b_max;
+  if (const Status st = p.validate(); !st) {
+    const std::string f = st.error().field;
+    g.fail(f == "m_b_max" ? "delta_max" : f, to_message(st.error()));
+  }
+  g.done();
+  sc.guided = true;
+}
+
 }  // namespace detail
 
 /// Reads and checks a scenario file. The scenario's name is the file's stem.
@@ -602,6 +630,7 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   initial_keys.done();
   reference_keys.done();
   sc.structure = top.choice("structure", sim::Structure::cascade);
+  detail::read_stall_and_guidance(top, sc, act);
   {
     auto c = top.section("cvode");
     sc.cvode.method = c.choice("method", sim::CvodeMethod::bdf);
@@ -647,6 +676,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     top.fail("cascade", "structure = \"cascade\" needs [cascade.<name>] tables");
   const Status st = loop.validate();
   if (!st) top.fail(st.error().field, to_message(st.error()));
+  if (loop.mode == sim::Mode::continuous && sc.guided)
+    top.fail("mode", "[guidance] needs the sampled mode (it runs once per control sample)");
   if (loop.mode == sim::Mode::continuous &&
       (!loop.sensors.exact() || sc.estimator != sim::Estimator::none))
     top.fail("mode",

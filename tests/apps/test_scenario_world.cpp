@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "../../apps/scenario_file.hpp"
+#include "aug/sim/run.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -134,4 +136,97 @@ TEST_CASE("[ocean]: errors name the key", "[apps][scenario][ocean]") {
              Catch::Contains("ocean.vertical_velocity.wavelength"));
   CHECK_THAT(error_of("[ocean.vertical_velocity]\namplitude = 0.05\nseed = 1\nphase_deg = 3.0\n"),
              Catch::Contains("ocean.vertical_velocity.seed") && Catch::Contains("not both"));
+}
+
+namespace {
+const fs::path kShipped = fs::path(AUG_SOURCE_DIR) / "data" / "scenarios";
+
+struct Flight {
+  aug::sim::RunOutcome out;
+  std::vector<aug::sim::TraceRow> rows;  // every 100th row
+};
+Flight fly(const std::string& scenario, const std::string& controller = "stw") {
+  Flight f;
+  long k = 0;
+  f.out = aug::sim::run(read_scenario_file(kShipped / (scenario + ".toml")), controller,
+                        [&](const aug::sim::TraceRow& r) {
+                          if (k++ % 100 == 0) f.rows.push_back(r);
+                        });
+  return f;
+}
+}  // namespace
+
+TEST_CASE("[guidance] and [stall] are read", "[apps][scenario][guidance]") {
+  const auto sc = read_scenario_file(scenario_with(R"(
+[guidance]
+vertical_speed = 0.1
+k_p = 2.0
+k_i = 0.1
+tau = 3.0
+delta_max = 0.2
+[stall]
+speed_fraction = 0.4
+time = 20.0
+)"));
+  CHECK(sc.guided);
+  CHECK(sc.guidance.z_dot_command == -0.1);  // the reference climbs: a negative depth rate
+  CHECK(sc.guidance.k_p == 2.0);
+  CHECK(sc.guidance.k_i == 0.1);
+  CHECK(sc.guidance.tau == 3.0);
+  CHECK(sc.guidance.delta_max == 0.2);
+  CHECK(sc.stall_speed_fraction == 0.4);
+  CHECK(sc.stall_time == 20.0);
+  CHECK_FALSE(read_scenario_file(scenario_with("")).guided);
+  CHECK_THAT(error_of("[guidance]\nk_p = 1.0\n"),
+             Catch::Contains("guidance.vertical_speed") && Catch::Contains("missing"));
+  CHECK_THAT(error_of("[guidance]\nvertical_speed = 0.1\nk_p = -1.0\n"),
+             Catch::Contains("guidance.k_p"));
+  CHECK_THAT(error_of("[stall]\nspeed_fraction = 1.5\n"), Catch::Contains("stall.speed_fraction"));
+}
+
+TEST_CASE("density ramp without guidance: the dive stalls and the run says so",
+          "[apps][scenario][ocean][stall]") {
+  const Flight f = fly("density_ramp_no_guidance");
+  INFO(f.out.result.reason);
+  CHECK(f.out.result.status == aug::sim::RunStatus::stalled);
+  CHECK(std::string(f.out.result.reason).rfind("stalled: ", 0) == 0);
+  CHECK(f.out.result.t_end == Approx(600));  // completed
+  CHECK(std::isfinite(f.out.metrics.stalled_time));
+  CHECK(f.out.metrics.speed_min < 0.05);
+  CHECK(f.out.metrics.depth_rate_mean < 0.02);  // 12.7 cm/s before the change
+  CHECK(f.out.metrics.theta_sse < 1e-3);        // while the pitch looks perfect
+}
+
+TEST_CASE("density ramp with guidance: the depth rate is back within 1 cm/s within 2 minutes",
+          "[apps][scenario][ocean][guidance]") {
+  const Flight f = fly("density_ramp");
+  INFO(f.out.result.reason);
+  CHECK(f.out.result.status == aug::sim::RunStatus::ok);
+  const double cmd = 0.127, change_start = 100;
+  double worst = 0, last_out = 0;
+  for (const auto& r : f.rows) {
+    const double e = std::abs(r.z_dot - cmd);
+    worst = std::max(worst, e);
+    if (e > 0.01) last_out = r.t;
+  }
+  INFO("max |z_dot - command| " << worst << " m/s; last outside 1 cm/s at t = " << last_out);
+  CHECK(last_out <= change_start + 120);
+  CHECK(f.out.metrics.depth_rate_error < 1e-3);
+  CHECK_FALSE(std::isfinite(f.out.metrics.stalled_time));
+  CHECK(f.out.metrics.speed_min > 0.2);
+}
+
+TEST_CASE("internal wave of 5 cm/s: glide angle through the water within 2 deg, no stall",
+          "[apps][scenario][ocean]") {
+  const Flight f = fly("internal_wave");
+  INFO(f.out.result.reason);
+  CHECK(f.out.result.status == aug::sim::RunStatus::ok);
+  double worst = 0, w_max = 0;
+  for (const auto& r : f.rows) {
+    worst = std::max(worst, std::abs(r.xi - (-25 * 3.14159265358979323846 / 180)));
+    w_max = std::max(w_max, std::abs(r.w_water));
+  }
+  CHECK(w_max > 0.049);  // the glider met the whole wave
+  CHECK(worst < 2 * 3.14159265358979323846 / 180);
+  CHECK_FALSE(std::isfinite(f.out.metrics.stalled_time));
 }

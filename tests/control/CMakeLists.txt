@@ -11,3 +11,6 @@ aug_add_catch_test(aug_tests_control_no_alloc test_no_allocation.cpp test_glider
                    ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
 # `--target aug_tests_control` builds both, so `ctest -R control` finds every executable.
 add_dependencies(aug_tests_control aug_tests_control_no_alloc)
+
+# The vertical-speed guidance (outer loop on the ballast reference), float and double.
+aug_add_catch_test(aug_tests_guidance test_vertical_speed_guidance.cpp)

@@ -61,8 +61,9 @@ struct LoopOptions {
 };
 
 /// ok: completed; envelope: left the model's valid region; solver: the integrator failed;
-/// saturated: completed, but an actuator sat at its limit too long (out of authority).
-enum class RunStatus { ok, envelope, solver, saturated };
+/// saturated: completed, but an actuator sat at its limit too long (out of authority);
+/// stalled: completed, but the speed through the water fell below the stall speed too long.
+enum class RunStatus { ok, envelope, solver, saturated, stalled };
 
 struct RunResult {
   RunStatus status = RunStatus::ok;

@@ -33,6 +33,20 @@ struct Metrics {
   double ballast_pumped_rate = nan;  ///< [kg/min] ballast moved per minute
   double alpha_peak = 0;             ///< [rad] max |alpha| over the run
   double saturated_time = nan;       ///< [s] first time an actuator sat at a limit too long
+  // What a pilot reads (through-water speed V, depth rate over ground z_dot):
+  double speed_mean = nan;        ///< [m/s] mean V over the steady window (last 20 s)
+  double depth_rate_mean = nan;   ///< [m/s] mean z_dot over the steady window
+  double speed_min = nan;         ///< [m/s] min V over the run
+  double depth_rate_error = nan;  ///< [m/s] mean |z_dot - z_dot_ref| over the steady window
+  double stalled_time = nan;      ///< [s] when the speed had been below the stall speed too long
+};
+
+/// A stall: the speed through the water below speed_fraction x the reference trim's speed
+/// (V_ref) for longer than `time`. V_ref NaN: not detected.
+struct StallDetection {
+  double V_ref = std::numeric_limits<double>::quiet_NaN();  ///< [m/s]
+  double speed_fraction = 0.5;
+  double time = 30.0;  ///< [s]
 };
 
 /// The settling bands: 2 % of the step, but never narrower than these [rad, kg].
@@ -93,7 +107,26 @@ class MetricsAccumulator {
                               t_end, tol);
   }
 
+  /// Flag a stall (Metrics::stalled_time) as `stall` defines it.
+  void set_stall(const StallDetection& stall) noexcept { stall_ = stall; }
+
   void add(const TraceRow& r) {
+    // Speed and depth rate: the run's minimum, the steady window's means, the stall.
+    m_.speed_min = rows_ == 0 ? r.V : std::min(m_.speed_min, r.V);
+    if (r.t >= steady_from_) {
+      sum_V_ += r.V;
+      sum_z_dot_ += r.z_dot;
+      sum_z_dot_error_ += std::abs(r.z_dot - r.z_dot_ref);
+      ++steady_rows_;
+    }
+    if (std::isfinite(stall_.V_ref) && !std::isfinite(m_.stalled_time)) {
+      if (r.V < stall_.speed_fraction * stall_.V_ref) {
+        if (!std::isfinite(slow_since_)) slow_since_ = r.t;
+        if (r.t - slow_since_ > stall_.time) m_.stalled_time = r.t;
+      } else {
+        slow_since_ = Metrics::nan;
+      }
+    }
     const double e_theta = std::abs(r.x[state::theta] - r.theta_target);
     const double e_m_em = std::abs(r.m_em - r.m_em_ref);
     theta_.add(r.t, e_theta);
@@ -158,6 +191,11 @@ class MetricsAccumulator {
       sum_m_em += e.m_em;
       ++n;
     }
+    if (steady_rows_ > 0) {
+      m.speed_mean = sum_V_ / double(steady_rows_);
+      m.depth_rate_mean = sum_z_dot_ / double(steady_rows_);
+      m.depth_rate_error = sum_z_dot_error_ / double(steady_rows_);  // nan without a command
+    }
     m.theta_sse = n ? sum_theta / double(n) : Metrics::nan;
     m.m_em_sse = n ? sum_m_em / double(n) : Metrics::nan;
     return m;
@@ -179,6 +217,10 @@ class MetricsAccumulator {
   std::vector<Tail> tail_;
   std::size_t head_ = 0, stored_ = 0;
   long rows_ = 0;
+  StallDetection stall_{};
+  double slow_since_ = Metrics::nan;
+  double sum_V_ = 0, sum_z_dot_ = 0, sum_z_dot_error_ = 0;
+  long steady_rows_ = 0;
 };
 
 /// Metrics of a stored trace (rows in time order) of a completed run.
@@ -200,7 +242,7 @@ struct MetricColumn {
 
 template <>
 struct Columns<Metrics> {
-  static constexpr std::array<MetricColumn, 14> list{{
+  static constexpr std::array<MetricColumn, 19> list{{
       {"theta_settling_time", "s", "entry into the pitch band for good (completed runs)",
        &Metrics::theta_settling_time},
       {"theta_sse", "rad", "mean |theta - theta_target| over the last 10 s", &Metrics::theta_sse},
@@ -224,6 +266,17 @@ struct Columns<Metrics> {
       {"alpha_peak", "rad", "max |alpha| over the run", &Metrics::alpha_peak},
       {"saturated_time", "s", "first time an actuator sat at its limit longer than allowed",
        &Metrics::saturated_time},
+      {"speed_mean", "m/s", "mean speed through the water in the steady window (last 20 s)",
+       &Metrics::speed_mean},
+      {"depth_rate_mean", "m/s", "mean depth rate (down positive) in the steady window",
+       &Metrics::depth_rate_mean},
+      {"speed_min", "m/s", "minimum speed through the water over the run", &Metrics::speed_min},
+      {"depth_rate_error", "m/s",
+       "mean |z_dot - z_dot_ref| in the steady window (guidance runs; nan without)",
+       &Metrics::depth_rate_error},
+      {"stalled_time", "s",
+       "when the speed had been below the stall fraction of the reference trim's too long",
+       &Metrics::stalled_time},
   }};
 };
 

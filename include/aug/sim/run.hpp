@@ -60,8 +60,15 @@ const Spec& find_spec(const std::vector<Spec>& specs, const std::string& name) {
 template <class Loop, class Refs, class Record>
 RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const Manoeuvre& m,
                Refs& refs, Record& record) {
+  if constexpr (!control::is_guided<Loop>::value) {
+    if (sc.guided) {  // [guidance]: the outermost loop, on what the sensors give
+      control::GuidedController<Loop> guided(loop, sc.guidance);
+      return fly(sc, guided, o, m, refs, record);
+    }
+  }
   const double t_end = std::floor(o.duration / o.sample_time + 1e-9) * o.sample_time;
   MetricsAccumulator metrics = MetricsAccumulator::for_run(o.sample_time, t_end);
+  metrics.set_stall({sc.reference.speed, sc.stall_speed_fraction, sc.stall_time});
   const double theta_target = m.ref.pitch.theta_d;
   auto rec = [&](TraceRow r) {
     r.theta_target = theta_target;
@@ -83,6 +90,14 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
                   "saturated: an actuator at its limit for longer than the allowed time, flagged "
                   "at t=%.6g s",
                   out.metrics.saturated_time);
+  }
+  if (out.result.status == RunStatus::ok && std::isfinite(out.metrics.stalled_time)) {
+    out.result.status = RunStatus::stalled;
+    std::snprintf(out.result.reason, sizeof out.result.reason,
+                  "stalled: the speed through the water below %.3g m/s (%.0f %% of the reference "
+                  "trim's) for longer than %.3g s, flagged at t=%.6g s (minimum %.3g m/s)",
+                  sc.stall_speed_fraction * sc.reference.speed, 100 * sc.stall_speed_fraction,
+                  sc.stall_time, out.metrics.stalled_time, out.metrics.speed_min);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/control/single_loop_controller.hpp"
+#include "aug/control/vertical_speed_guidance.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/cvode_options.hpp"
 #include "aug/sim/glider_plant.hpp"
@@ -63,6 +64,12 @@ struct Scenario {
   Estimator estimator = Estimator::none;
   CvodeOptions cvode{};
   Structure structure = Structure::cascade;
+  /// [stall]: a completed run is flagged stalled (V_ref: the reference trim's speed).
+  double stall_speed_fraction = 0.5;
+  double stall_time = 30.0;  ///< [s]
+  /// [guidance]: vertical-speed guidance on the ballast reference (off unless given).
+  bool guided = false;
+  control::VerticalSpeedGuidanceParams<double> guidance{};
   std::vector<SingleLoopSpec> single_loops;  ///< the paper's single loop, by name
   std::vector<CascadeSpec> cascades;         ///< the cascade, by name
 
