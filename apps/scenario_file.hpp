@@ -432,6 +432,95 @@ inline void check_reachable(Section& s, const GliderParameters<double>& plant, s
   s.fail("glide_angle", why + range + (allow_clip ? "" : " (or set clip = true)"));
 }
 
+/// [ocean]: the water's density in depth and time, the hull's volume, the vertical water velocity
+/// (docs/scenarios.md); absent: still water of density rho, the plant exactly as without it.
+inline void read_ocean(Section o, sim::Ocean& ocean, const std::string& file) {
+  ocean.rho_ref = o.positive("rho", ocean.rho_ref);
+  ocean.rho_surface = ocean.rho_ref;
+  ocean.profile = o.choice("profile", sim::DensityProfile::constant);
+  const bool thermocline = ocean.profile == sim::DensityProfile::thermocline;
+  if (thermocline || o.has("d_temperature")) {
+    ocean.rho_surface = o.positive("rho_surface", ocean.rho_surface);
+    ocean.d_rho = o.number("d_rho", ocean.d_rho);
+    ocean.z_c = o.number("z_c", ocean.z_c);
+    ocean.width = o.positive("width", ocean.width);
+  }
+  for (const char* key : {"rho_surface", "d_rho", "z_c", "width"})
+    if (!thermocline && o.has(key) && !o.has("d_temperature"))
+      o.fail(key, "only with profile = \"thermocline\" (or d_temperature)");
+  if (const toml::array* points = o.array_of_tables("density")) {
+    if (ocean.profile != sim::DensityProfile::table)
+      o.fail("density", "[[ocean.density]] points need profile = \"table\"");
+    int i = 0;
+    for (const auto& node : *points) {
+      Section p(*node.as_table(), "ocean.density[" + std::to_string(i++) + "]", file);
+      sim::DensityPoint pt;
+      pt.depth = p.number("depth", 0, true);
+      pt.rho = p.positive("rho", 0, true);
+      p.done();
+      ocean.table.push_back(pt);
+    }
+  }
+  ocean.change_rho = o.number("change_rho", 0);
+  ocean.change_start = o.number("change_start", 0);
+  ocean.change_duration = o.number("change_duration", 0);
+  ocean.compressibility = o.number("compressibility", 0);
+  ocean.thermal_expansion = o.number("thermal_expansion", 0);
+  ocean.d_temperature = o.number("d_temperature", 0);
+  if (o.has("vertical_velocity")) {
+    auto v = o.section("vertical_velocity");
+    auto& w = ocean.vertical;
+    w.amplitude = v.number("amplitude", 0, true);
+    w.wavelength = v.positive("wavelength", w.wavelength);
+    w.period = v.number("period", w.period);
+    if (v.has("phase_deg") && v.has("seed")) v.fail("seed", "give phase_deg or seed, not both");
+    w.phase = v.number("phase_deg", 0) * kDeg;
+    if (v.has("seed")) {
+      const double seed = v.number("seed", 0);
+      if (!(seed >= 0 && seed <= 9007199254740992.0 && seed == std::floor(seed)))
+        v.fail("seed", "must be a whole number >= 0");
+      w.phase = sim::seeded_phase(static_cast<std::uint64_t>(seed));
+    }
+    v.done();
+  }
+  if (const Status st = ocean.validate(); !st) {
+    const std::string field = st.error().field;  // "ocean.<key>[.<key>]"
+    const std::string key = field.substr(field.rfind('.') + 1);
+    if (field.rfind("ocean.vertical_velocity.", 0) == 0)
+      o.section("vertical_velocity").fail(key, to_message(st.error()));
+    o.fail(field.rfind("ocean.density", 0) == 0 ? "density" : key, to_message(st.error()));
+  }
+  o.done();
+}
+
+/// [stall] (speed_fraction, time) and [guidance] (vertical-speed guidance; off unless given).
+inline void read_stall_and_guidance(Section& top, sim::Scenario& sc, const Actuators& act) {
+  {
+    auto st = top.section("stall");
+    sc.stall_speed_fraction = st.positive("speed_fraction", sc.stall_speed_fraction);
+    if (!(sc.stall_speed_fraction < 1)) st.fail("speed_fraction", "must be in (0, 1)");
+    sc.stall_time = st.positive("time", sc.stall_time);
+    st.done();
+  }
+  if (!top.has("guidance")) return;
+  auto g = top.section("guidance");
+  auto& p = sc.guidance;
+  const double v = g.positive("vertical_speed", 0, true);
+  p.z_dot_command = sc.reference.glide_angle < 0 ? v : -v;  // down positive: a dive sinks
+  p.k_p = g.number("k_p", p.k_p);
+  p.k_i = g.number("k_i", p.k_i);
+  p.tau = g.number("tau", p.tau);
+  p.delta_max = g.positive("delta_max", p.delta_max);
+  p.m_b_min = act.m_b_min;
+  p.m_b_max = act.m_b_max;
+  if (const Status st = p.validate(); !st) {
+    const std::string f = st.error().field;
+    g.fail(f == "m_b_max" ? "delta_max" : f, to_message(st.error()));
+  }
+  g.done();
+  sc.guided = true;
+}
+
 }  // namespace detail
 
 /// Reads and checks a scenario file. The scenario's name is the file's stem.
@@ -515,6 +604,7 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     loop.disturbance.omega = d.number("omega", loop.disturbance.omega);
     d.done();
   }
+  detail::read_ocean(top.section("ocean"), loop.ocean, file);
   if (const toml::array* events = top.array_of_tables("events")) {
     int i = 0;
     GliderParameters<double> plant_now = sc.plant;  // the plant as the events leave it
@@ -553,6 +643,7 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   initial_keys.done();
   reference_keys.done();
   sc.structure = top.choice("structure", sim::Structure::cascade);
+  detail::read_stall_and_guidance(top, sc, act);
   {
     auto c = top.section("cvode");
     sc.cvode.method = c.choice("method", sim::CvodeMethod::bdf);
@@ -598,6 +689,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     top.fail("cascade", "structure = \"cascade\" needs [cascade.<name>] tables");
   const Status st = loop.validate();
   if (!st) top.fail(st.error().field, to_message(st.error()));
+  if (loop.mode == sim::Mode::continuous && sc.guided)
+    top.fail("mode", "[guidance] needs the sampled mode (it runs once per control sample)");
   if (loop.mode == sim::Mode::continuous &&
       (!loop.sensors.exact() || sc.estimator != sim::Estimator::none))
     top.fail("mode",
