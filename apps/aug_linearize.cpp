@@ -43,15 +43,29 @@ int main(int argc, char** argv) {
   const aug::GliderModel<double> model;
   const auto trim = aug::compute_trim(model.parameters(), glide_angle_deg * deg, speed);
   if (!trim.ok()) {
-    std::cerr << "aug_linearize: no steady glide: " << aug::to_message(trim.error()) << "\n";
+    const aug::Error& e = trim.error();
+    const std::string field = e.field;
+    std::cerr << "aug_linearize: no steady glide: ";
+    if (field == "V_d")
+      std::cerr << "--speed " << speed << " m/s refused: " << e.reason << "\n";
+    else if (field == "xi_d")
+      std::cerr << "--glide-angle " << glide_angle_deg << " deg refused: " << e.reason << "\n";
+    else
+      std::cerr << aug::to_message(e) << "\n";
     return 1;
   }
   const auto x = trim.value().state();
+  const Eigen::Matrix4d locked = aug::locked_mass_jacobian(model, x);
+  const Eigen::Matrix4d zero = aug::pitch_zero_dynamics_jacobian(model, x);
+  if (!locked.allFinite() || !zero.allFinite() || !locked.eigenvalues().allFinite() ||
+      !zero.eigenvalues().allFinite()) {
+    std::cerr << "aug_linearize: the linearisation at --glide-angle " << glide_angle_deg
+              << " deg, --speed " << speed << " m/s is not finite\n";
+    return 1;
+  }
   std::printf("{\n  \"glide_angle_deg\": %.10g, \"speed\": %.10g,\n", glide_angle_deg, speed);
-  print_eigenvalues("locked_mass", aug::locked_mass_jacobian(model, x), "theta,omega2,v1,v3",
-                    false);
-  print_eigenvalues("zero_dynamics", aug::pitch_zero_dynamics_jacobian(model, x),
-                    "v1,v3,r_p1,r_p1_dot", true);
+  print_eigenvalues("locked_mass", locked, "theta,omega2,v1,v3", false);
+  print_eigenvalues("zero_dynamics", zero, "v1,v3,r_p1,r_p1_dot", true);
   std::printf("}\n");
   return 0;
 }

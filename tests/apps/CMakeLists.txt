@@ -30,6 +30,18 @@ aug_add_cli_test(apps_trim_nan EXIT 1 STDERR "glide-angle nan.*finite"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle nan)
 aug_add_cli_test(apps_trim_bad_speed EXIT 1 STDERR "--speed 0 m/s refused"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle 25 --speed 0)
+# Overflowing trims (issue 16): a speed outside 0 < V <= 5 m/s, or one whose trim would not be
+# finite, is refused naming the option, never printed as inf/nan.
+foreach(v 5.001 6 1e10 1e200 1e308 1.7976931348623157e308)
+  aug_add_cli_test(apps_trim_speed_range_${v} EXIT 1
+    STDERR "--speed [^ ]+ m/s refused: speed outside the model's valid range 0 < V <= 5 m/s"
+    COMMAND $<TARGET_FILE:aug_trim> --glide-angle -25 --speed ${v})
+  aug_add_cli_test(apps_linearize_speed_range_${v} EXIT 1
+    STDERR "no steady glide: --speed [^ ]+ m/s refused: speed outside the model's valid range"
+    COMMAND $<TARGET_FILE:aug_linearize> --glide-angle -25 --speed ${v})
+endforeach()
+aug_add_cli_test(apps_trim_speed_max EXIT 0 STDOUT "^\\{\"theta\": -0\\.40103"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle -25 --speed 5)
 aug_add_cli_test(apps_trim_not_a_number EXIT 2 STDERR "glide-angle"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle abc)
 aug_add_cli_test(apps_trim_missing_option EXIT 2 STDERR "required"
@@ -41,6 +53,8 @@ aug_add_cli_test(apps_trim_help EXIT 0 STDOUT "--glide-angle.*--speed"
 if(TARGET aug_sim)
   find_package(tomlplusplus REQUIRED)
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp
+                     LIBS tomlplusplus::tomlplusplus aug::cvode)
+  aug_add_catch_test(aug_tests_reliability test_reliability.cpp
                      LIBS tomlplusplus::tomlplusplus aug::cvode)
 
   set(sim $<TARGET_FILE:aug_sim>)

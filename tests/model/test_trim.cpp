@@ -113,3 +113,31 @@ TEST_CASE("float trim agrees with double", "[model][trim][float]") {
   CHECK(f.m_b == Approx(d.m_b).margin(1e-5));
   CHECK(f.r_p1 == Approx(d.r_p1).margin(1e-5));
 }
+
+TEST_CASE("a trim is finite or refused at any speed and glide angle (issue 16)", "[model][trim]") {
+  const aug::GliderParameters<double> p;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double big = std::numeric_limits<double>::max();
+  for (double V : {1e-300, 1e-6, 0.01, 0.3, 1.0, 4.999, 5.0, 5.0000001, 6.0, 1e3, 1e10, 1e154,
+                   1e200, 1e308, big, inf}) {
+    for (double xi = -89.5; xi <= 89.5; xi += 0.5) {
+      const auto t = aug::compute_trim(p, xi * kDeg, V);
+      INFO("V = " << V << ", xi = " << xi << " deg");
+      if (V > aug::kTrimSpeedMax) {
+        REQUIRE_FALSE(t.ok());
+        CHECK(std::string(t.error().field) == "V_d");
+        if (std::isfinite(V)) {  // inf: "must be finite"
+          CHECK(t.error().has_limit);
+          CHECK(t.error().limit == aug::kTrimSpeedMax);
+        }
+        continue;
+      }
+      if (!t.ok()) continue;
+      const auto& v = t.value();
+      for (double x : {v.theta, v.alpha, v.xi, v.m_em, v.m_b, v.r_p1, v.v1, v.v3, v.V})
+        CHECK(std::isfinite(x));
+    }
+  }
+  // The float instantiation refuses the same speeds (V^2 overflows float near 1.8e19).
+  CHECK_FALSE(aug::compute_trim(aug::GliderParameters<float>{}, -0.4f, 1e20f).ok());
+}

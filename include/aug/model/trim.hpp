@@ -49,9 +49,15 @@ Scalar shallowest_glide_angle(const Hydrodynamics<Scalar>& h, Scalar sign_of) no
   return std::atan(Scalar(1) / c);
 }
 
-/// Steady glide for (xi_d, V_d). Refuses a non-finite input, V_d <= 0, |xi_d| >= 90 deg, a
-/// glide shallower than the polar allows (Error::limit = the shallowest feasible angle [rad]),
-/// and a trim that needs negative ballast mass.
+/// The model's valid speed range for a trim: 0 < V_d <= kTrimSpeedMax [m/s]. The quasi-steady
+/// polar (K_L, K_D, K_M fitted near 0.3 m/s) is meaningless far beyond a few m/s, and a speed
+/// near the overflow of V_d^2 would give an infinite or NaN trim.
+inline constexpr double kTrimSpeedMax = 5.0;
+
+/// Steady glide for (xi_d, V_d). Refuses a non-finite input, V_d outside 0 < V_d <=
+/// kTrimSpeedMax (Error::limit = kTrimSpeedMax), |xi_d| >= 90 deg, a glide shallower than the
+/// polar allows (Error::limit = the shallowest feasible angle [rad]), a trim that needs negative
+/// ballast mass, and a trim that is not finite (never returned: every field of a trim is finite).
 template <class Scalar>
 Result<Trim<Scalar>> compute_trim(const GliderParameters<Scalar>& p, Scalar xi_d,
                                   Scalar V_d) noexcept {
@@ -62,6 +68,9 @@ Result<Trim<Scalar>> compute_trim(const GliderParameters<Scalar>& p, Scalar xi_d
   if (!is_finite(xi_d)) return Error{"xi_d", "glide angle must be finite", double(xi_d)};
   if (!is_finite(V_d) || !(V_d > Scalar(0)))
     return Error{"V_d", "speed must be finite and > 0", double(V_d)};
+  if (!(V_d <= Scalar(kTrimSpeedMax)))
+    return Error{"V_d", "speed outside the model's valid range 0 < V <= 5 m/s", double(V_d), true,
+                 kTrimSpeedMax};
   if (!(std::abs(xi_d) < half_pi))
     return Error{"xi_d", "glide angle must lie strictly between -90 and 90 deg", double(xi_d)};
 
@@ -95,12 +104,17 @@ Result<Trim<Scalar>> compute_trim(const GliderParameters<Scalar>& p, Scalar xi_d
   t.v1 = V_d * std::cos(alpha_d);
   t.v3 = V_d * std::sin(alpha_d);
   t.m_b = t.m_em + p.m_df - p.m_h - p.m_p;
+  if (!is_finite(t.m_em) || !is_finite(t.m_b))
+    return Error{"xi_d", "trim not finite (net buoyancy overflows: check the parameters)",
+                 double(xi_d)};
   if (!(t.m_b >= Scalar(0)))
     return Error{"V_d", "trim needs a negative ballast mass m_b (glide too fast for the hull)",
                  double(V_d)};
   t.r_p1 = -p.r_p3 * std::tan(t.theta) +
            ((p.m_f3 - p.m_f1) * t.v1 * t.v3 + (h.K_M0 + h.K_M * alpha_d) * V2) /
                (p.m_p * p.g * std::cos(t.theta));
+  for (const Scalar v : {t.theta, t.alpha, t.v1, t.v3, t.r_p1})
+    if (!is_finite(v)) return Error{"xi_d", "trim not finite (check the parameters)", double(xi_d)};
   return t;
 }
 
