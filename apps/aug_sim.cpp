@@ -16,7 +16,9 @@
 #include "aug/version.hpp"
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
+#include "run_checks.hpp"
 #include "scenario_file.hpp"
+#include "signal_cleanup.hpp"
 
 namespace fs = std::filesystem;
 using namespace aug;
@@ -217,6 +219,7 @@ int main(int argc, char** argv) {
                "print the trace columns (name, unit, meaning) as a Markdown table and exit");
   app.set_version_flag("--version", AUG_VERSION_STRING);
   if (const auto rc = apps::parse_command_line(app, argc, argv)) return *rc;
+  apps::remove_temporaries_on_signal();  // SIGINT/SIGTERM: no *.partial left, exit 130/143
 
   if (list_columns) {
     std::printf("| column | unit | meaning |\n|---|---|---|\n");
@@ -249,6 +252,7 @@ int main(int argc, char** argv) {
 
   // Everything that can be refused is checked before the first simulation runs.
   std::vector<sim::Scenario> loaded;
+  std::vector<fs::path> loaded_files;  // the file of each loaded scenario
   try {
     for (const auto& name : scenarios) {
       const auto path = find_scenario(name, dirs);
@@ -271,8 +275,7 @@ int main(int argc, char** argv) {
         throw std::invalid_argument(to_message(st.error()));
       if (sc.loop.mode == sim::Mode::continuous && sc.integrator == sim::Integrator::cvode)
         throw std::invalid_argument(
-            "continuous mode needs --integrator rk4: CVODE must not integrate sign() (use "
-            "sampled mode with cvode)");
+            apps::mode_integrator_conflict(*path, !mode.empty(), !integrator.empty()));
       if (!structure.empty()) sc.structure = *sim::parse_name<sim::Structure>(structure);
       const std::string structure_name(sim::name_of(sc.structure));
       if (sc.structure == sim::Structure::cascade && sc.cascades.empty())
@@ -290,8 +293,12 @@ int main(int argc, char** argv) {
           throw std::invalid_argument("scenario '" + sc.name + "' has no controller '" +
                                       controller + "' for structure " + structure_name);
       }
+      apps::check_trace_size(*path, sc, thin);
+      apps::warn_late_events(*path, sc, std::cerr);
       loaded.push_back(std::move(sc));
+      loaded_files.push_back(*path);
     }
+    apps::check_distinct_outputs(loaded_files, loaded);
     check_output_dir(out_dir);
   } catch (const std::exception& e) {
     std::cerr << "aug_sim: " << e.what() << "\n";

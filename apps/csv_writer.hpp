@@ -1,16 +1,26 @@
 #pragma once
 // Writing traces and metrics: numbers in the shortest form that reads back to the same double,
-// files written under a temporary name and renamed when complete (a failure never leaves a
-// truncated file that looks finished). Traces are streamed row by row: never held in memory.
+// files written under a unique temporary name and renamed when complete (a failure, a signal or a
+// concurrent writer never leaves a truncated or mixed file that looks finished). Traces are
+// streamed row by row: never held in memory.
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <memory>
+#include <ostream>
 #include <stdexcept>
+#include <streambuf>
 #include <string>
-#include <system_error>
 
 #include "aug/sim/columns.hpp"
+#include "signal_cleanup.hpp"
 
 namespace aug::apps {
 
@@ -20,50 +30,145 @@ inline void append_number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-/// A file written under `path.partial` and renamed to `path` by commit(); destroyed without
-/// commit() (an error, an exception) it removes the temporary and leaves `path` untouched.
+/// Output to a file descriptor through a 64 kB buffer. A failed write throws (through the
+/// ostream, whose badbit exceptions are on) std::runtime_error naming `name` and the system's
+/// reason, saved at once (errno is never read after another call).
+class FdOutBuf : public std::streambuf {
+ public:
+  FdOutBuf(int fd, std::string name) : fd_(fd), name_(std::move(name)) {
+    setp(buf_, buf_ + sizeof buf_);
+  }
+  /// Writes out the buffer; throws on failure.
+  void flush_or_throw() {
+    const char* p = pbase();
+    while (p < pptr()) {
+      const ::ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        const int err = errno;
+        setp(buf_, buf_ + sizeof buf_);
+        throw std::runtime_error("failed writing " + name_ + ": " + std::strerror(err));
+      }
+      p += n;
+    }
+    setp(buf_, buf_ + sizeof buf_);
+  }
+
+ protected:
+  int_type overflow(int_type ch) override {
+    flush_or_throw();
+    if (!traits_type::eq_int_type(ch, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(ch);
+      pbump(1);
+    }
+    return traits_type::not_eof(ch);
+  }
+  int sync() override {
+    flush_or_throw();
+    return 0;
+  }
+
+ private:
+  int fd_;
+  std::string name_;
+  char buf_[1 << 16];
+};
+
+/// A file written under a unique temporary name in its folder (`<name>.XXXXXX.partial`, made by
+/// mkstemps: two processes writing the same file never share a temporary) and renamed to `path`
+/// by commit(), atomically: `path` is either the old file or a complete new one, never a mixture
+/// (the last commit wins). Destroyed without commit() (an error, an exception) it removes the
+/// temporary and leaves `path` untouched; so does a SIGINT/SIGTERM/SIGHUP once
+/// remove_temporaries_on_signal() is installed (signal_cleanup.hpp). Every failure message names
+/// the file and the system's reason ("No space left on device").
 class AtomicFile {
  public:
-  explicit AtomicFile(std::filesystem::path path)
-      : path_(std::move(path)), tmp_(path_.string() + ".partial") {
-    out_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
+  explicit AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+    std::string tmpl = path_.string() + ".XXXXXX.partial";
+    fd_ = ::mkstemps(tmpl.data(), 8);
+    if (fd_ < 0) {
+      const int err = errno;
+      throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(err));
+    }
+    tmp_ = tmpl;
+    try {
+      slot_ = register_temporary(tmp_);
+    } catch (...) {
+      ::close(fd_);
+      ::unlink(tmp_.c_str());
+      throw;
+    }
+    // mkstemps makes the file 0600: give it the mode a plain creation would (0666 & ~umask).
+    const ::mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd_, 0666 & ~mask);
+    buf_ = std::make_unique<FdOutBuf>(fd_, path_.string() + " (temporary " + tmp_ + ")");
+    out_ = std::make_unique<std::ostream>(buf_.get());
+    out_->exceptions(std::ios::badbit);
   }
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile() {
     if (committed_) return;
-    out_.close();
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
+    if (fd_ >= 0) ::close(fd_);
+    ::unlink(tmp_.c_str());
+    unregister_temporary(slot_);
   }
 
-  std::ofstream& stream() noexcept { return out_; }
+  std::ostream& stream() noexcept { return *out_; }
+  /// The temporary being written (for tests).
+  const std::string& temporary() const noexcept { return tmp_; }
 
   void commit() {
-    out_.close();
-    std::error_code ec;
-    if (!out_) {
-      std::filesystem::remove(tmp_, ec);
+    const auto fail = [&](const std::string& what, int err) {
+      if (fd_ >= 0) ::close(fd_);
+      fd_ = -1;
+      ::unlink(tmp_.c_str());
+      unregister_temporary(slot_);
       committed_ = true;
-      throw std::runtime_error("failed writing " + tmp_.string());
+      throw std::runtime_error(what + ": " + std::strerror(err));
+    };
+    const std::string name = path_.string() + " (temporary " + tmp_ + ")";
+    try {
+      out_->flush();
+      buf_->flush_or_throw();
+    } catch (const std::runtime_error&) {
+      ::close(fd_);
+      fd_ = -1;
+      ::unlink(tmp_.c_str());
+      unregister_temporary(slot_);
+      committed_ = true;
+      throw;
     }
-    std::filesystem::rename(tmp_, path_, ec);
+    if (::fsync(fd_) != 0) {
+      const int err = errno;  // saved before anything else can change it
+      if (err != EINVAL) fail("failed writing " + name, err);
+    }
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) {
+      const int err = errno;
+      fail("failed writing " + name, err);
+    }
+    if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
+      const int err = errno;
+      fail("cannot rename to " + path_.string(), err);
+    }
+    unregister_temporary(slot_);
     committed_ = true;
-    if (ec) {
-      const std::string why = ec.message();
-      std::filesystem::remove(tmp_, ec);
-      throw std::runtime_error("cannot rename to " + path_.string() + ": " + why);
-    }
   }
 
  private:
-  std::filesystem::path path_, tmp_;
-  std::ofstream out_;
+  std::filesystem::path path_;
+  std::string tmp_;
+  int fd_ = -1;
+  int slot_ = -1;
+  std::unique_ptr<FdOutBuf> buf_;
+  std::unique_ptr<std::ostream> out_;
   bool committed_ = false;
 };
 
-/// Writes a file atomically: `write(std::ofstream&)` fills the temporary, renamed when complete.
+/// Writes a file atomically: `write(std::ostream&)` fills the temporary, renamed when complete.
 template <class Write>
 void write_file_atomically(const std::filesystem::path& path, Write&& write) {
   AtomicFile f(path);
@@ -72,7 +177,7 @@ void write_file_atomically(const std::filesystem::path& path, Write&& write) {
 }
 
 inline void write_text_atomically(const std::filesystem::path& path, const std::string& content) {
-  write_file_atomically(path, [&](std::ofstream& f) {
+  write_file_atomically(path, [&](std::ostream& f) {
     f.write(content.data(), static_cast<std::streamsize>(content.size()));
   });
 }

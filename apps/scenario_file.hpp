@@ -4,6 +4,7 @@
 // with the file, the key (and its line) and the problem.
 
 #include <toml++/toml.h>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "aug/core/error_message.hpp"
 #include "aug/sim/names.hpp"
 #include "aug/sim/scenario.hpp"
+#include "scenario_input.hpp"
 
 namespace aug::apps {
 
@@ -24,6 +26,9 @@ class ScenarioError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The most RK4 substeps per sample a scenario may ask for (rk4_substeps).
+inline constexpr long kMaxRk4Substeps = 1000;
 
 namespace detail {
 
@@ -66,8 +71,25 @@ class Section {
 
   double positive(const char* key, double fallback, bool required = false) {
     const double v = number(key, fallback, required);
-    if (!(v > 0)) fail(key, "must be > 0, got " + std::to_string(v));
+    if (!(v > 0)) fail(key, "must be > 0, got " + shortest(v));
     return v;
+  }
+
+  /// A whole number lo..hi (a number without a fraction); the message gives the range.
+  long whole(const char* key, long fallback, long lo, long hi) {
+    const double v = number(key, double(fallback));
+    // hi + 1.0 is exact for hi = LONG_MAX (2^63): a value >= it does not fit a long.
+    if (!(v >= double(lo) && v < double(hi) + 1.0 && v == std::floor(v) && long(v) <= hi))
+      fail(key, "must be a whole number " + std::to_string(lo) + ".." + std::to_string(hi) +
+                    ", got " + shortest(v));
+    return long(v);
+  }
+
+  /// The shortest text that reads back as `v` (what the user wrote, not std::to_string's %f).
+  static std::string shortest(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
   }
 
   bool flag(const char* key, bool fallback) {
@@ -438,7 +460,11 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   const std::string file = path.string();
   toml::table root;
   try {
-    root = toml::parse_file(file);
+    // A directory, a device, a file over 1 MB or nested too deep for the parser: refused first.
+    const std::string text = read_scenario_text(file);
+    root = toml::parse(text, file);
+  } catch (const ScenarioInputError& e) {
+    throw ScenarioError(e.what());
   } catch (const toml::parse_error& e) {
     throw ScenarioError(file + ": line " + std::to_string(e.source().begin.line) +
                         ": malformed TOML: " + std::string(e.description()));
@@ -452,10 +478,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   loop.sample_time = top.positive("sample_time", 1e-3);
   loop.mode = top.choice("mode", sim::Mode::sampled);
   sc.integrator = top.choice("integrator", sim::Integrator::rk4);
-  const double substeps = top.number("rk4_substeps", 1);
-  if (!(substeps >= 1 && substeps <= 1e6 && substeps == std::floor(substeps)))
-    top.fail("rk4_substeps", "must be a whole number >= 1");
-  loop.rk4_substeps = int(substeps);
+  // At most kMaxRk4Substeps: more takes hours per run; a finer control needs a lower sample_time.
+  loop.rk4_substeps = int(top.whole("rk4_substeps", 1, 1, kMaxRk4Substeps));
 
   {
     auto p = top.section("plant");
@@ -545,7 +569,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     sc.cvode.method = c.choice("method", sim::CvodeMethod::bdf);
     sc.cvode.rtol = c.positive("rtol", sc.cvode.rtol);
     sc.cvode.atol = c.positive("atol", sc.cvode.atol);
-    sc.cvode.max_steps = long(c.positive("max_steps", double(sc.cvode.max_steps)));
+    sc.cvode.max_steps =
+        c.whole("max_steps", sc.cvode.max_steps, 1, std::numeric_limits<long>::max());
     sc.cvode.max_step = c.number("max_step", sc.cvode.max_step);
     const Status st = sim::validate(sc.cvode);
     if (!st) c.fail(st.error().field, to_message(st.error()));

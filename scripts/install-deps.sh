@@ -39,8 +39,24 @@ if [ "$(id -u)" -ne 0 ]; then
   fi
 fi
 export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-if ! $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
+# Another apt/dpkg (unattended-upgrades, a second install) may hold the locks: wait for it, up to
+# 10 minutes, instead of failing at once. apt-get install waits by itself (DPkg::Lock::Timeout);
+# apt-get update does not wait for the lists lock, so it is retried while the lock is held.
+lock_wait=(-o DPkg::Lock::Timeout=600)
+deadline=$(( $(date +%s) + 600 ))
+said=""
+while :; do
+  if err=$($sudo apt-get "${lock_wait[@]}" update -qq 2>&1 >/dev/null); then break; fi
+  if ! grep -q "Could not get lock" <<<"$err" || [ "$(date +%s)" -ge "$deadline" ]; then
+    echo "$err" >&2
+    echo "install-deps.sh: apt-get update failed" >&2
+    exit 1
+  fi
+  [ -n "$said" ] || echo "install-deps.sh: another apt/dpkg process holds the package lock; waiting for it (up to 10 min)"
+  said=1
+  sleep 5
+done
+if ! $sudo apt-get "${lock_wait[@]}" install -y -qq --no-install-recommends "${missing[@]}"; then
   echo "install-deps.sh: apt-get could not install: ${missing[*]}" >&2
   exit 1
 fi

@@ -64,6 +64,18 @@ if(TARGET aug_sim)
              COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DWORK=${sim_scratch}/${case} -DCASE=${case}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)
   endforeach()
+  # Issue 16: too-big runs, one file from two runs, late events, messages, signals, concurrent
+  # runs into one folder, a full disk (tests/apps/reliability.py; 77 = skipped).
+  if(EXISTS /usr/bin/python3)
+    foreach(case too_big same_stem late_event messages sigint sigterm concurrent full_disk)
+      add_test(NAME apps_reliability_${case}
+               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability.py ${sim}
+                       ${sim_scratch}/reliability_${case} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures
+                       ${case})
+      set_tests_properties(apps_reliability_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                                                               LABELS reliability)
+    endforeach()
+  endif()
   aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
   # The shipped scenarios' metrics against the stored reference (tolerance in the script).
   if(EXISTS /usr/bin/python3)

@@ -1,5 +1,7 @@
 // Issue 16: the classes of failure a hostile user found, each tested as a class on the scenario
 // reader (the command line's share is in CMakeLists.txt and Reliability.cmake).
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -9,6 +11,7 @@
 #include <iterator>
 #include <string>
 
+#include "../../apps/csv_writer.hpp"
 #include "../../apps/scenario_file.hpp"
 
 namespace {
@@ -83,4 +86,147 @@ TEST_CASE("reliability: a glide speed outside the model's range is refused namin
     INFO(table << ".speed = 5");
     CHECK(error_reading(scratch_file(with_key(table, "speed", "0.5"))).empty());
   }
+}
+
+TEST_CASE("reliability: whole-number keys are refused beyond their range naming the value",
+          "[apps][reliability][limits]") {
+  const struct {
+    const char *table, *key, *value, *expect;
+  } bad[] = {
+      {"", "rk4_substeps", "1001",
+       "key 'rk4_substeps' (line 1): must be a whole number 1..1000, got 1001"},
+      {"", "rk4_substeps", "1e6", "must be a whole number 1..1000, got 1e+06"},
+      {"", "rk4_substeps", "0", "must be a whole number 1..1000, got 0"},
+      {"", "rk4_substeps", "2.5", "must be a whole number 1..1000, got 2.5"},
+      {"", "rk4_substeps", "1e308", "must be a whole number 1..1000, got 1e+308"},
+      {"cvode", "max_steps", "1e19",
+       "key 'cvode.max_steps' (line 21): must be a whole number "
+       "1..9223372036854775807, got 1e+19"},
+      {"cvode", "max_steps", "9223372036854775808.0", "got 9223372036854775808"},
+      {"cvode", "max_steps", "1e300", "got 1e+300"},
+      {"cvode", "max_steps", "0.5", "got 0.5"},
+      {"cvode", "max_steps", "-1", "got -1"},
+      {"", "sample_time", "-1e-9", "key 'sample_time' (line 1): must be > 0, got -1e-09"},
+  };
+  for (const auto& b : bad) {
+    INFO(b.table << "." << b.key << " = " << b.value);
+    const std::string err = error_reading(scratch_file(with_key(b.table, b.key, b.value)));
+    CHECK_THAT(err, Catch::Contains(b.expect));
+  }
+  CHECK(error_reading(scratch_file(with_key("", "rk4_substeps", "1000"))).empty());
+  CHECK(error_reading(scratch_file(with_key("cvode", "max_steps", "9e18"))).empty());
+  const auto sc = read_scenario_file(scratch_file(with_key("cvode", "max_steps", "123456789012")));
+  CHECK(sc.cvode.max_steps == 123456789012L);
+}
+
+TEST_CASE("reliability: what is not a scenario file is refused before parsing",
+          "[apps][reliability][input]") {
+  const fs::path dir = scratch_file("").parent_path() / "a_folder.toml";
+  fs::create_directories(dir);
+  CHECK_THAT(error_reading(dir), Catch::Contains("a_folder.toml: is a directory"));
+  CHECK_THAT(error_reading("/dev/null"), Catch::Contains("/dev/null: not a regular file"));
+  CHECK_THAT(error_reading(dir / "no_such.toml"),
+             Catch::Contains("cannot read: No such file or directory"));
+  // Over 1 MB (a comment: otherwise valid).
+  const std::string big = minimal_text() + "#" + std::string(std::size_t(1) << 20, 'x') + "\n";
+  CHECK_THAT(error_reading(scratch_file(big)), Catch::Contains("beyond the limit of 1 MB"));
+}
+
+TEST_CASE("reliability: nesting that would exhaust the parser's stack is refused",
+          "[apps][reliability][input]") {
+  const auto parts = [](int n, const std::string& part) {
+    std::string s = part;
+    for (int i = 1; i < n; ++i)
+      s += "." + part;
+    return s;
+  };
+  const int n = 50000;
+  const std::string deep[] = {
+      parts(n, "a") + " = 1\n",                                   // dotted key
+      "[" + parts(n, "a") + "]\n",                                // table header
+      "[[" + parts(n, "a") + "]]\n",                              // array-of-tables header
+      "[" + parts(n, "\"q\"") + "]\n",                            // quoted parts
+      "[" + parts(n, " a ") + "]\n",                              // spaced parts
+      parts(n, "1") + " = 1\n",                                   // digit parts: not decimal points
+      "x = " + std::string(n, '[') + std::string(n, ']') + "\n",  // arrays
+      "x = " +
+          [&] {
+            std::string s;
+            for (int i = 0; i < n; ++i)
+              s += "{a=";
+            return s + "1" + std::string(n, '}');
+          }() +
+          "\n",  // inline tables
+  };
+  for (const auto& text : deep) {
+    INFO(text.substr(0, 40));
+    CHECK_THAT(error_reading(scratch_file(minimal_text() + text)),
+               Catch::Contains("refused before parsing"));
+  }
+  // Within the limits: parsed (and refused for the unknown key, by the reader, not the scanner).
+  const std::string fine[] = {"[" + parts(60, "a") + "]\n",
+                              "x = " + std::string(60, '[') + std::string(60, ']') + "\n",
+                              "description2 = \"" + parts(1000, "a") + "\"\n",
+                              "# " + parts(1000, "a") + "\n" + "t = 1.5\n"};
+  for (const auto& text : fine) {
+    INFO(text.substr(0, 40));
+    const std::string err = error_reading(scratch_file(minimal_text() + text));
+    CHECK_THAT(err, !Catch::Contains("refused before parsing"));
+  }
+}
+
+TEST_CASE("reliability: a failed write names the system's reason", "[apps][reliability][files]") {
+  // /dev/full: every write fails with ENOSPC, as on a full disk.
+  const int fd = ::open("/dev/full", O_WRONLY);
+  if (fd < 0) return;  // no /dev/full here
+  aug::apps::FdOutBuf buf(fd, "X.csv");
+  std::ostream out(&buf);
+  out.exceptions(std::ios::badbit);
+  std::string message;
+  try {
+    for (int i = 0; i < 100000; ++i)
+      out << "0.123456789,";
+    out.flush();
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  ::close(fd);
+  CHECK(message == "failed writing X.csv: No space left on device");
+}
+
+TEST_CASE("reliability: an atomic file is the old one or a complete new one",
+          "[apps][reliability][files]") {
+  const fs::path dir = scratch_file("").parent_path() / "atomic";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "t.csv";
+  aug::apps::write_text_atomically(target, "old\n");
+  {
+    aug::apps::AtomicFile a(target), b(target);  // two writers: two temporaries
+    CHECK(a.temporary() != b.temporary());
+    CHECK(fs::exists(a.temporary()));
+    a.stream() << "from a\n";
+    b.stream() << "from b\n";
+    a.commit();
+    std::ifstream in(target);
+    std::string line;
+    std::getline(in, line);
+    CHECK(line == "from a");
+    // b is destroyed without commit: its temporary goes, the file stays a's.
+  }
+  std::ifstream in(target);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(all == "from a\n");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++files;
+  }
+  CHECK(files == 1);
+  // The file has the mode of a plain creation, not mkstemp's 0600.
+  const auto perms = fs::status(target).permissions();
+  CHECK((perms & fs::perms::owner_read) != fs::perms::none);
+  const ::mode_t mask = ::umask(0);
+  ::umask(mask);
+  CHECK(((perms & fs::perms::others_read) != fs::perms::none) == ((mask & S_IROTH) == 0));
 }

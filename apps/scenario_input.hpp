@@ -1,0 +1,130 @@
+#pragma once
+// The text of a scenario file, checked before the TOML parser sees it (issue 16): a directory, a
+// device or a FIFO, an unreadable file, a file over 1 MB, and nesting that could exhaust the stack
+// of toml++'s recursive parser (table headers or dotted keys with thousands of parts, thousands of
+// nested brackets) are refused with a message naming the file. Every shipped scenario is a few kB
+// with keys of two or three parts.
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstddef>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace aug::apps {
+
+/// Refusals of read_scenario_text; the message names the file and, for nesting, the line.
+class ScenarioInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t(1) << 20;  ///< 1 MB
+inline constexpr int kMaxScenarioNesting = 64;  ///< brackets/braces open at once
+inline constexpr int kMaxKeyParts = 64;         ///< '.' outside strings on one line, + 1
+
+/// Throws ScenarioInputError when `text` nests deeper than the limits above. Strings (basic,
+/// literal, multi-line) and comments are skipped; the one '.' of a number is a decimal point.
+inline void check_scenario_nesting(const std::string& file, const std::string& text) {
+  int depth = 0, dots = 0, line = 1;
+  const std::size_t n = text.size();
+  const auto fail = [&](const std::string& what) {
+    throw ScenarioInputError(file + ": line " + std::to_string(line) + ": " + what);
+  };
+  const auto digit = [&](std::size_t k) { return k < n && text[k] >= '0' && text[k] <= '9'; };
+  const auto bare = [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+           ch == '_' || ch == '-' || ch == '+' || ch == '.' || ch == ':';
+  };
+  const std::string too_many_parts = "a key or table header with more than " +
+                                     std::to_string(kMaxKeyParts) +
+                                     " dotted parts (refused before parsing)";
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      dots = 0;
+    } else if (c == '#') {
+      while (i + 1 < n && text[i + 1] != '\n')
+        ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool multi = text.compare(i, 3, std::string(3, c)) == 0;
+      i += multi ? 3 : 1;
+      for (; i < n; ++i) {
+        if (text[i] == '\n') {
+          ++line;
+          if (!multi) break;  // unterminated: the parser reports it
+        }
+        if (c == '"' && text[i] == '\\') {
+          ++i;
+          if (i < n && text[i] == '\n') ++line;
+          continue;
+        }
+        if (text[i] == c && (!multi || text.compare(i, 3, std::string(3, c)) == 0)) {
+          if (multi) i += 2;
+          break;
+        }
+      }
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxScenarioNesting)
+        fail("nested deeper than " + std::to_string(kMaxScenarioNesting) +
+             " brackets (refused before parsing)");
+    } else if (c == ']' || c == '}') {
+      if (depth > 0) --depth;
+    } else if (bare(c)) {
+      // A bare token (key parts, a number, a date): its dots separate key parts, unless it is
+      // a number or date with one decimal point.
+      int in_token = 0;
+      const std::size_t start = i;
+      for (; i < n && bare(text[i]); ++i)
+        in_token += text[i] == '.';
+      const bool number =
+          digit(start) || ((text[start] == '+' || text[start] == '-') && digit(start + 1));
+      --i;
+      dots += (number && in_token <= 1) ? 0 : in_token;
+      if (dots >= kMaxKeyParts) fail(too_many_parts);
+    } else if (c == '.') {
+      if (++dots >= kMaxKeyParts) fail(too_many_parts);
+    }
+  }
+}
+
+/// Reads a scenario file: a regular file of at most kMaxScenarioBytes, nested within the limits.
+inline std::string read_scenario_text(const std::string& file) {
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0) {
+    const int err = errno;
+    throw ScenarioInputError(file + ": cannot read: " + std::strerror(err));
+  }
+  if (S_ISDIR(st.st_mode)) throw ScenarioInputError(file + ": is a directory, not a scenario file");
+  if (!S_ISREG(st.st_mode))
+    throw ScenarioInputError(file + ": not a regular file (a device, FIFO or socket)");
+  if (std::size_t(st.st_size) > kMaxScenarioBytes)
+    throw ScenarioInputError(file + ": " + std::to_string(st.st_size) +
+                             " bytes, beyond the limit of 1 MB for a scenario file");
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f) {
+    const int err = errno;
+    throw ScenarioInputError(file + ": cannot read: " + std::strerror(err));
+  }
+  std::string text;
+  char buf[1 << 14];
+  std::size_t got;
+  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    text.append(buf, got);
+    if (text.size() > kMaxScenarioBytes) break;  // grew while being read
+  }
+  const bool failed = std::ferror(f) != 0;
+  const int err = errno;
+  std::fclose(f);
+  if (failed) throw ScenarioInputError(file + ": cannot read: " + std::strerror(err));
+  if (text.size() > kMaxScenarioBytes)
+    throw ScenarioInputError(file + ": beyond the limit of 1 MB for a scenario file");
+  check_scenario_nesting(file, text);
+  return text;
+}
+
+}  // namespace aug::apps

@@ -1,0 +1,212 @@
+#!/usr/bin/env python3
+"""End-to-end reliability checks of aug_sim (issue 16), one CASE per ctest:
+    reliability.py <aug_sim> <scratch dir> <fixtures dir> <case>
+Exit 0 pass, 1 fail, 77 skipped (e.g. no permission to mount a tmpfs)."""
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+SIM, WORK, FIXTURES, CASE = sys.argv[1:5]
+SKIP = 77
+
+
+def fail(msg):
+    print(f"{CASE}: FAIL: {msg}")
+    sys.exit(1)
+
+
+def run(*args, rc=None, timeout=300):
+    p = subprocess.run([SIM, *args], capture_output=True, text=True, timeout=timeout)
+    if rc is not None and p.returncode != rc:
+        fail(f"aug_sim {' '.join(args)}: exit {p.returncode}, expected {rc}\n"
+             f"--- stdout:\n{p.stdout}\n--- stderr:\n{p.stderr}")
+    return p
+
+
+def expect(text, *parts):
+    for part in parts:
+        if part not in text:
+            fail(f"expected {part!r} in:\n{text}")
+
+
+def files(d):
+    return sorted(os.listdir(d)) if os.path.isdir(d) else []
+
+
+def no_partial(d):
+    left = [f for f in files(d) if ".partial" in f or f.startswith(".aug_sim")]
+    if left:
+        fail(f"leftover temporaries in {d}: {left}")
+
+
+def minimal(extra="", name="minimal", folder=None):
+    folder = folder or WORK
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(FIXTURES, "minimal.toml")) as f:
+        text = f.read()
+    path = os.path.join(folder, name + ".toml")
+    with open(path, "w") as f:
+        f.write(extra + text if extra.startswith("#top\n") else text + extra)
+    return path
+
+
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+out = os.path.join(WORK, "out")
+
+if CASE == "too_big":
+    # Refused up front with the numbers and the fix; nothing is written; quick.
+    t0 = time.time()
+    p = run("--scenario", "nominal", "--duration", "1e6", "--out", out, rc=2)
+    expect(p.stderr, "nominal.toml", "1e+09 rows", "GB", "beyond the limit of 2 GB",
+           "use --thin 438")
+    p = run("--scenario", "nominal", "--duration", "1e7", "--out", out, rc=2)
+    expect(p.stderr, "sample_time = 0.001: too many samples for the duration")
+    # The suggested --thin is enough to pass the check (exercised on a short-sample run).
+    p = run("--scenario", "nominal", "--duration", "3000", "--out", out, rc=2)
+    expect(p.stderr, "use --thin 2 ")
+    if files(out):
+        fail(f"files written despite the refusal: {files(out)}")
+    if time.time() - t0 > 20:
+        fail("the refusal was not up front")
+    p = run("--scenario", minimal("#top\nrk4_substeps = 1e6\n"), "--out", out, rc=2)
+    expect(p.stderr, "key 'rk4_substeps'", "must be a whole number 1..1000, got 1e+06")
+
+elif CASE == "same_stem":
+    a = minimal(name="x", folder=os.path.join(WORK, "a"))
+    b = minimal(name="x", folder=os.path.join(WORK, "b"))
+    p = run("--scenario", a, "--scenario", b, "--out", out, rc=2)
+    expect(p.stderr, a, b, "would both write x_stw.csv")
+    p = run("--scenario", a, "--scenario", a, "--out", out, rc=2)
+    expect(p.stderr, a + " is given twice")
+    # Different stems whose trace names collide: x_y + stw and x + y_stw.
+    c = minimal(name="x_y", folder=os.path.join(WORK, "c"))
+    d = minimal(name="x", folder=os.path.join(WORK, "d"))
+    with open(d) as f:
+        t = f.read().replace("[controllers.stw", "[controllers.y_stw")
+    with open(d, "w") as f:
+        f.write(t)
+    p = run("--scenario", c, "--scenario", d, "--out", out, rc=2)
+    expect(p.stderr, c, d, "would both write x_y_stw.csv")
+    if files(out):
+        fail(f"files written despite the refusal: {files(out)}")
+
+elif CASE == "late_event":
+    f = minimal("\n[[events]]\nt = 100.0\nhydro_factor = 0.5\n")
+    p = run("--scenario", f, "--out", out, rc=0)
+    expect(p.stderr, "warning", f, "events[0].t' = 100 s is after the end of the run "
+           "(duration 0.2 s): the event never happens")
+    p = run("--scenario", f, "--duration", "200", "--thin", "100", "--out", out, rc=0)
+    if "warning" in p.stderr:
+        fail(f"warned although the event happens: {p.stderr}")
+
+elif CASE == "messages":
+    # mode / integrator: each named where it was set.
+    f = minimal("#top\nmode = \"continuous\"\nintegrator = \"cvode\"\n")
+    p = run("--scenario", f, "--out", out, rc=2)
+    expect(p.stderr, f + ": key 'mode' = \"continuous\" with key 'integrator' = \"cvode\"")
+    g = minimal("#top\nintegrator = \"cvode\"\n", name="cv")
+    p = run("--scenario", g, "--mode", "continuous", "--out", out, rc=2)
+    expect(p.stderr, g + ": --mode continuous with key 'integrator' = \"cvode\"")
+    p = run("--scenario", minimal(), "--mode", "continuous", "--integrator", "cvode", "--out", out,
+            rc=2)
+    expect(p.stderr, "--mode continuous with --integrator cvode")
+    # A directory, a device, deep nesting: refused (exit 2), never a crash.
+    os.makedirs(os.path.join(WORK, "dir.toml"))
+    p = run("--scenario", os.path.join(WORK, "dir.toml"), "--out", out, rc=2)
+    expect(p.stderr, "dir.toml: is a directory")
+    deep = minimal("\n" + ".".join(["a"] * 50000) + " = 1\n", name="deep")
+    p = run("--scenario", deep, "--out", out, rc=2)
+    expect(p.stderr, "deep.toml: line", "refused before parsing")
+    p = run("--scenario", minimal("\n[cvode]\nmax_steps = 1e19\n", name="ms"), "--out", out, rc=2)
+    expect(p.stderr, "key 'cvode.max_steps'", "got 1e+19")
+    p = run("--scenario", minimal("", name="sp").replace("", ""), "--out", out, rc=0)
+    for table in ("initial", "reference"):
+        with open(os.path.join(FIXTURES, "minimal.toml")) as fh:
+            text = fh.read().replace(f"[{table}]\n", f"[{table}]\nspeed = 1e308\n")
+        path = os.path.join(WORK, f"speed_{table}.toml")
+        with open(path, "w") as fh:
+            fh.write(text)
+        p = run("--scenario", path, "--out", out, rc=2)
+        expect(p.stderr, f"key '{table}.speed'", "valid range 0 < V <= 5 m/s")
+
+elif CASE in ("sigint", "sigterm"):
+    sig, want = (signal.SIGINT, 130) if CASE == "sigint" else (signal.SIGTERM, 143)
+    os.makedirs(out)
+    good = os.path.join(out, "nominal_stw.csv")
+    with open(good, "w") as fh:
+        fh.write("a previous good file\n")
+    p = subprocess.Popen([SIM, "--scenario", "nominal", "--structure", "paper", "--controller",
+                          "stw", "--duration", "20000", "--thin", "100", "--out", out],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.time() + 60
+    while not any(f.endswith(".partial") for f in files(out)):
+        if p.poll() is not None or time.time() > deadline:
+            p.kill()
+            fail("no temporary appeared (the run ended or took too long to start)")
+        time.sleep(0.01)
+    time.sleep(0.2)  # well inside the trace
+    p.send_signal(sig)
+    try:
+        rc = p.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        fail("aug_sim did not stop on the signal")
+    if rc != want:
+        fail(f"exit {rc} after {sig.name}, expected {want}")
+    no_partial(out)
+    with open(good) as fh:
+        if fh.read() != "a previous good file\n":
+            fail("the previous good file was changed")
+    if files(out) != ["nominal_stw.csv"]:
+        fail(f"unexpected files: {files(out)}")
+
+elif CASE == "concurrent":
+    # Two processes writing the same files into one folder: each final file is one complete run
+    # (the last to finish), never a mixture; both exit 0.
+    refs = {}
+    for thin in ("1", "3"):
+        d = os.path.join(WORK, "ref" + thin)
+        run("--scenario", "nominal", "--structure", "paper", "--controller", "stw", "--thin",
+            thin, "--out", d, rc=0)
+        refs[thin] = {n: open(os.path.join(d, n), "rb").read() for n in files(d)}
+    for attempt in range(3):
+        shutil.rmtree(out, ignore_errors=True)
+        procs = [subprocess.Popen([SIM, "--scenario", "nominal", "--structure", "paper",
+                                   "--controller", "stw", "--thin", thin, "--out", out],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                 for thin in ("1", "3")]
+        for q in procs:
+            _, err = q.communicate(timeout=300)
+            if q.returncode != 0:
+                fail(f"a concurrent run exited {q.returncode}: {err.decode()}")
+        no_partial(out)
+        for n in ("nominal_stw.csv", "metrics.csv"):
+            got = open(os.path.join(out, n), "rb").read()
+            if got not in (refs["1"][n], refs["3"][n]):
+                fail(f"attempt {attempt}: {n} is neither complete run ({len(got)} bytes)")
+
+elif CASE == "full_disk":
+    if os.geteuid() != 0 or not shutil.which("mount"):
+        print("full_disk: skipped (needs root to mount a tmpfs)")
+        sys.exit(SKIP)
+    mnt = os.path.join(WORK, "mnt")
+    os.makedirs(mnt)
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", mnt]).returncode != 0:
+        print("full_disk: skipped (mount -t tmpfs refused)")
+        sys.exit(SKIP)
+    try:
+        p = run("--scenario", "nominal", "--structure", "paper", "--controller", "stw", "--out",
+                mnt, rc=1)
+        expect(p.stderr, "nominal_stw.csv", "No space left on device")
+        no_partial(mnt)
+        if files(mnt):
+            fail(f"files left on the full disk: {files(mnt)}")
+    finally:
+        subprocess.run(["umount", mnt])
+else:
+    fail("unknown case")
+print(f"{CASE}: ok")
