@@ -30,6 +30,7 @@ inline constexpr int kMaxKeyParts = 64;         ///< '.' outside strings on one 
 /// literal, multi-line) and comments are skipped; the one '.' of a number is a decimal point.
 inline void check_scenario_nesting(const std::string& file, const std::string& text) {
   int depth = 0, dots = 0, line = 1;
+  bool line_start = true;  // only blanks so far on this line
   const std::size_t n = text.size();
   const auto fail = [&](const std::string& what) {
     throw ScenarioInputError(file + ": line " + std::to_string(line) + ": " + what);
@@ -42,8 +43,14 @@ inline void check_scenario_nesting(const std::string& file, const std::string& t
   const std::string too_many_parts = "a key or table header with more than " +
                                      std::to_string(kMaxKeyParts) +
                                      " dotted parts (refused before parsing)";
+  const auto key_start = [](char ch) {  // what a key (segment) may start with
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+           ch == '_' || ch == '-' || ch == '"' || ch == '\'';
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const char c = text[i];
+    const bool at_line_start = line_start;
+    line_start = (c == '\n') || (line_start && (c == ' ' || c == '\t' || c == '\r'));
     if (c == '\n') {
       ++line;
       dots = 0;
@@ -68,6 +75,16 @@ inline void check_scenario_nesting(const std::string& file, const std::string& t
           break;
         }
       }
+    } else if (c == '[' && at_line_start && depth == 0) {
+      // A table header: toml++ 3.3 asserts (undefined behaviour where assertions become
+      // assumptions) on a header that does not start with a key, e.g. "[;a]" (found by fuzzing).
+      std::size_t j = i + 1;
+      if (j < n && text[j] == '[') ++j;
+      while (j < n && (text[j] == ' ' || text[j] == '\t'))
+        ++j;
+      if (j >= n || !key_start(text[j]))
+        fail("a table header must start with a key name (refused before parsing)");
+      ++depth;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxScenarioNesting)
         fail("nested deeper than " + std::to_string(kMaxScenarioNesting) +
@@ -88,6 +105,10 @@ inline void check_scenario_nesting(const std::string& file, const std::string& t
       if (dots >= kMaxKeyParts) fail(too_many_parts);
     } else if (c == '.') {
       if (++dots >= kMaxKeyParts) fail(too_many_parts);
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      // Invalid TOML outside strings and comments, and toml++ 3.3's whitespace test reaches
+      // __builtin_unreachable (undefined behaviour) on e.g. U+00A1 there (found by fuzzing).
+      fail("a non-ASCII character outside a string or comment (refused before parsing)");
     }
   }
 }

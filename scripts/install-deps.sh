@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Install the Debian packages aug needs, only those missing (idempotent).
-# Usage: scripts/install-deps.sh [--plots] [--embedded] [--bench]
+# Usage: scripts/install-deps.sh [--plots] [--embedded] [--bench] [--fuzz]
 #   --plots     also python3-matplotlib (the figure tool)
 #   --embedded  also the arm-none-eabi cross toolchain (the microcontroller build test)
 #   --bench     also libbenchmark-dev and hyperfine (scripts/bench.sh)
+#   --fuzz      also clang and libclang-rt-14-dev (libFuzzer: the `fuzz` ctest, tests/fuzz/)
 set -euo pipefail
 
 pkgs=(cmake g++ make libeigen3-dev libsundials-dev catch2 libtomlplusplus-dev libcli11-dev
@@ -13,7 +14,8 @@ for arg in "$@"; do
     --plots) pkgs+=(python3-matplotlib) ;;
     --embedded) pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi) ;;
     --bench) pkgs+=(libbenchmark-dev hyperfine) ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    --fuzz) pkgs+=(clang libclang-rt-14-dev) ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "install-deps.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done

@@ -13,6 +13,7 @@
 
 #include "../../apps/csv_writer.hpp"
 #include "../../apps/scenario_file.hpp"
+#include "aug/sim/run.hpp"
 
 namespace {
 
@@ -229,4 +230,74 @@ TEST_CASE("reliability: an atomic file is the old one or a complete new one",
   const ::mode_t mask = ::umask(0);
   ::umask(mask);
   CHECK(((perms & fs::perms::others_read) != fs::perms::none) == ((mask & S_IROTH) == 0));
+}
+
+TEST_CASE("reliability: each input the fuzzer found is refused with a message",
+          "[apps][reliability][fuzz]") {
+  int found = 0;
+  for (const auto& e : fs::directory_iterator(kFixtures)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("fuzz_", 0) != 0) continue;
+    ++found;
+    INFO(name);
+    CHECK_THAT(error_reading(e.path()), Catch::Contains(name));
+  }
+  CHECK(found >= 1);
+}
+
+TEST_CASE("reliability: extreme values of every numeric key: refused naming a key or a finite run",
+          "[apps][reliability][property]") {
+  const struct {
+    const char *table, *key;
+  } keys[] = {{"", "duration"},
+              {"", "sample_time"},
+              {"", "rk4_substeps"},
+              {"initial", "glide_angle"},
+              {"initial", "speed"},
+              {"reference", "glide_angle"},
+              {"reference", "speed"},
+              {"controllers.stw", "c1"},
+              {"controllers.stw.pitch", "k1"},
+              {"controllers.stw.pitch", "k2"},
+              {"controllers.stw.buoyancy", "k1"},
+              {"disturbance", "a1"},
+              {"disturbance", "omega"},
+              {"envelope", "v1_min"},
+              {"envelope", "alpha_max_deg"},
+              {"actuators", "r_p1_max"},
+              {"actuators", "m_b_max"},
+              {"cvode", "rtol"},
+              {"cvode", "max_steps"},
+              {"cvode", "max_step"},
+              {"plant", "m_h"},
+              {"plant", "K_D"},
+              {"model", "m_p"}};
+  const char* values[] = {"0",   "-0.0",  "-1",    "5e-324", "1e-308", "1e-9",
+                          "0.5", "1e6",   "1e19",  "1e308",  "-1e308", "1.7976931348623157e308",
+                          "3.0", "-25.0", "89.99", "inf",    "nan",    "\"x\""};
+  for (const auto& k : keys) {
+    for (const char* v : values) {
+      const std::string where = k.table[0] ? std::string(k.table) + "." + k.key : k.key;
+      INFO(where << " = " << v);
+      const fs::path file = scratch_file(with_key(k.table, k.key, v));
+      aug::sim::Scenario sc;
+      try {
+        sc = read_scenario_file(file);
+      } catch (const ScenarioError& e) {
+        const std::string err = e.what();
+        CHECK_THAT(err, Catch::StartsWith(file.string() + ": key '"));
+        continue;
+      }
+      // Read: run it when it is short (a huge duration is the size check's, in aug_sim).
+      if (sc.loop.duration / sc.loop.sample_time > 20000 || sc.loop.rk4_substeps > 10) continue;
+      for (const auto& name : sc.controller_names()) {
+        bool finite = true;
+        const auto out = aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+          for (const auto& c : aug::sim::Columns<aug::sim::TraceRow>::list)
+            finite = finite && std::isfinite(c.get(r));
+        });
+        if (out.result.status == aug::sim::RunStatus::ok) CHECK(finite);
+      }
+    }
+  }
 }
