@@ -28,10 +28,22 @@ std::string minimal_text() {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+/// The scratch folder of this process, removed at exit.
+const fs::path& scratch_dir() {
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("aug_reliability." + std::to_string(::getpid()));
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
+}
+
 /// `text` written to a scratch file of this process.
 fs::path scratch_file(const std::string& text, const std::string& name = "scenario") {
-  const fs::path dir =
-      fs::temp_directory_path() / ("aug_reliability." + std::to_string(::getpid()));
+  const fs::path& dir = scratch_dir();
   fs::create_directories(dir);
   const fs::path p = dir / (name + ".toml");
   std::ofstream(p, std::ios::binary) << text;
