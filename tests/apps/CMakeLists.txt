@@ -30,6 +30,18 @@ aug_add_cli_test(apps_trim_nan EXIT 1 STDERR "glide-angle nan.*finite"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle nan)
 aug_add_cli_test(apps_trim_bad_speed EXIT 1 STDERR "--speed 0 m/s refused"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle 25 --speed 0)
+# Overflowing trims (issue 16): a speed outside 0 < V <= 5 m/s, or one whose trim would not be
+# finite, is refused naming the option, never printed as inf/nan.
+foreach(v 5.001 6 1e10 1e200 1e308 1.7976931348623157e308)
+  aug_add_cli_test(apps_trim_speed_range_${v} EXIT 1
+    STDERR "--speed [^ ]+ m/s refused: speed outside the model's valid range 0 < V <= 5 m/s"
+    COMMAND $<TARGET_FILE:aug_trim> --glide-angle -25 --speed ${v})
+  aug_add_cli_test(apps_linearize_speed_range_${v} EXIT 1
+    STDERR "no steady glide: --speed [^ ]+ m/s refused: speed outside the model's valid range"
+    COMMAND $<TARGET_FILE:aug_linearize> --glide-angle -25 --speed ${v})
+endforeach()
+aug_add_cli_test(apps_trim_speed_max EXIT 0 STDOUT "^\\{\"theta\": -0\\.40103"
+  COMMAND $<TARGET_FILE:aug_trim> --glide-angle -25 --speed 5)
 aug_add_cli_test(apps_trim_not_a_number EXIT 2 STDERR "glide-angle"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle abc)
 aug_add_cli_test(apps_trim_missing_option EXIT 2 STDERR "required"
@@ -42,6 +54,8 @@ if(TARGET aug_sim)
   find_package(tomlplusplus REQUIRED)
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp test_scenario_world.cpp
                      LIBS tomlplusplus::tomlplusplus aug::cvode)
+  aug_add_catch_test(aug_tests_reliability test_reliability.cpp
+                     LIBS tomlplusplus::tomlplusplus aug::cvode)
 
   set(sim $<TARGET_FILE:aug_sim>)
   set(sim_scratch ${CMAKE_CURRENT_BINARY_DIR}/aug_sim_scratch)
@@ -50,6 +64,24 @@ if(TARGET aug_sim)
              COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DWORK=${sim_scratch}/${case} -DCASE=${case}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)
   endforeach()
+  # Issue 16: too-big runs, one file from two runs, late events, messages, signals, concurrent
+  # runs into one folder, a full disk (tests/apps/reliability.py; 77 = skipped).
+  if(EXISTS /usr/bin/python3)
+    foreach(case too_big same_stem late_event messages sigint sigterm concurrent full_disk)
+      add_test(NAME apps_reliability_${case}
+               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability.py ${sim}
+                       ${sim_scratch}/reliability_${case} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures
+                       ${case})
+      set_tests_properties(apps_reliability_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                                                               LABELS reliability)
+    endforeach()
+  endif()
+  # libFuzzer on the scenario reader for 30 s (clang; skipped cleanly without it): tests/fuzz/.
+  add_test(NAME fuzz_scenario_reader
+           COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/fuzz
+                   -DSECONDS=30 -P ${PROJECT_SOURCE_DIR}/tests/fuzz/RunFuzz.cmake)
+  set_tests_properties(fuzz_scenario_reader PROPERTIES LABELS fuzz TIMEOUT 600
+                                                       SKIP_REGULAR_EXPRESSION "FUZZ SKIPPED")
   aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
   # The shipped scenarios' metrics against the stored reference (tolerance in the script).
   if(EXISTS /usr/bin/python3)

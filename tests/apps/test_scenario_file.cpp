@@ -1,5 +1,6 @@
 #include "../../apps/scenario_file.hpp"
 
+#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -14,6 +15,13 @@
 #include <vector>
 
 #include "aug/sim/run.hpp"
+
+namespace {
+// A temporary path of this process: ctest runs the test cases in parallel processes.
+std::filesystem::path unique_temp(const std::string& name) {
+  return std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
+}
+}  // namespace
 
 namespace {
 
@@ -223,7 +231,7 @@ fs::path nominal_with_reference(double glide_angle_deg, const std::string& extra
   const auto key = text.find("glide_angle", at);
   const auto eol = text.find('\n', key);
   text.replace(key, eol - key, "glide_angle = " + std::to_string(glide_angle_deg) + "\n" + extra);
-  const fs::path p = fs::temp_directory_path() / "aug_test_reach.toml";
+  const fs::path p = unique_temp("aug_test_reach.toml");
   std::ofstream(p) << text;
   return p;
 }
@@ -278,7 +286,7 @@ using aug::kGliderParameterFields;
 fs::path minimal_with(const std::string& extra, const std::string& name = "aug_test_params") {
   std::ifstream in(kFixtures / "minimal.toml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const fs::path p = fs::temp_directory_path() / (name + ".toml");
+  const fs::path p = unique_temp(name + ".toml");
   std::ofstream(p) << text << "\n" << extra;
   return p;
 }
@@ -555,7 +563,7 @@ namespace {
 fs::path minimal_with_top(const std::string& top) {
   std::ifstream in(kFixtures / "minimal.toml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const fs::path p = fs::temp_directory_path() / "aug_test_outer_sample_time.toml";
+  const fs::path p = unique_temp("aug_test_outer_sample_time.toml");
   std::ofstream(p) << top << "\n" << text;
   return p;
 }

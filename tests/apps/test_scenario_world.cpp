@@ -1,4 +1,5 @@
 // The scenario reader's world sections: [ocean] (issue 13).
+#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -34,7 +35,8 @@ k2 = 0.004
 
 /// Writes the minimal scenario plus `extra` to a scratch file and returns its path.
 fs::path scenario_with(const std::string& extra, const std::string& stem = "world") {
-  const fs::path dir = fs::temp_directory_path() / "aug_test_scenario_world";
+  const fs::path dir =
+      fs::temp_directory_path() / ("aug_test_scenario_world." + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path file = dir / (stem + ".toml");
   std::ofstream(file) << kMinimal << extra;

@@ -194,7 +194,7 @@ class MetricsAccumulator {
     if (steady_rows_ > 0) {
       m.speed_mean = sum_V_ / double(steady_rows_);
       m.depth_rate_mean = sum_z_dot_ / double(steady_rows_);
-      m.depth_rate_error = sum_z_dot_error_ / double(steady_rows_);  // nan without a command
+      m.depth_rate_error = sum_z_dot_error_ / double(steady_rows_);
     }
     m.theta_sse = n ? sum_theta / double(n) : Metrics::nan;
     m.m_em_sse = n ? sum_m_em / double(n) : Metrics::nan;
@@ -272,7 +272,8 @@ struct Columns<Metrics> {
        &Metrics::depth_rate_mean},
       {"speed_min", "m/s", "minimum speed through the water over the run", &Metrics::speed_min},
       {"depth_rate_error", "m/s",
-       "mean |z_dot - z_dot_ref| in the steady window (guidance runs; nan without)",
+       "mean |z_dot - z_dot_ref| in the steady window (z_dot_ref: the guidance command, else the "
+       "trim's)",
        &Metrics::depth_rate_error},
       {"stalled_time", "s",
        "when the speed had been below the stall fraction of the reference trim's too long",

@@ -71,8 +71,15 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
   MetricsAccumulator metrics = MetricsAccumulator::for_run(o.sample_time, t_end);
   metrics.set_stall({sc.reference.speed, sc.stall_speed_fraction, sc.stall_time});
   const double theta_target = m.ref.pitch.theta_d;
+  // Without guidance the depth-rate reference is the reference trim's steady depth rate.
+  const auto trim = compute_trim(sc.model, sc.reference.glide_angle, sc.reference.speed);
+  const double z_dot_trim =
+      trim ? GliderModel<double>(sc.model).derivative(0.0, trim.value().state(),
+                                                      GliderInput<double>::Zero())[state::z]
+           : 0.0;
   auto rec = [&](TraceRow r) {
     r.theta_target = theta_target;
+    if (!std::isfinite(r.z_dot_ref)) r.z_dot_ref = z_dot_trim;
     metrics.add(r);
     record(static_cast<const TraceRow&>(r));
   };

@@ -30,7 +30,8 @@ struct TraceRow {
   double m_df = 0;     ///< displaced-fluid mass the plant sees [kg]
   double w_water = 0;  ///< vertical water velocity at the hull, down positive [m/s]
   double z_dot = 0;    ///< depth rate over ground, down positive [m/s]
-  double z_dot_ref = std::numeric_limits<double>::quiet_NaN();  ///< guidance command [m/s]
+  double z_dot_ref = std::numeric_limits<double>::quiet_NaN();  ///< guidance command, or the trim's
+                                                                ///< depth rate [m/s]
 };
 
 template <>
@@ -95,7 +96,8 @@ struct Columns<TraceRow> {
       {"w_water", "m/s", "vertical water velocity at the hull, down positive",
        [](const R& r) { return r.w_water; }},
       {"z_dot", "m/s", "depth rate over ground, down positive", [](const R& r) { return r.z_dot; }},
-      {"z_dot_ref", "m/s", "depth-rate command of the guidance loop (nan without guidance)",
+      {"z_dot_ref", "m/s",
+       "depth-rate command of the guidance loop; without guidance the reference trim's depth rate",
        [](const R& r) { return r.z_dot_ref; }},
   }};
 };

@@ -1,0 +1,315 @@
+// Issue 16: the classes of failure a hostile user found, each tested as a class on the scenario
+// reader (the command line's share is in CMakeLists.txt and Reliability.cmake).
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "../../apps/csv_writer.hpp"
+#include "../../apps/scenario_file.hpp"
+#include "aug/sim/run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using aug::apps::read_scenario_file;
+using aug::apps::ScenarioError;
+
+const fs::path kFixtures = fs::path(AUG_SOURCE_DIR) / "tests" / "apps" / "scenario_fixtures";
+
+std::string minimal_text() {
+  std::ifstream in(kFixtures / "minimal.toml");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// The scratch folder of this process, removed at exit.
+const fs::path& scratch_dir() {
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("aug_reliability." + std::to_string(::getpid()));
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
+}
+
+/// `text` written to a scratch file of this process.
+fs::path scratch_file(const std::string& text, const std::string& name = "scenario") {
+  const fs::path& dir = scratch_dir();
+  fs::create_directories(dir);
+  const fs::path p = dir / (name + ".toml");
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+/// minimal.toml with the line starting `key =` in table `[table]` replaced by `key = value`
+/// (added when absent). `table` empty: the top level.
+std::string with_key(const std::string& table, const std::string& key, const std::string& value) {
+  std::string text = minimal_text();
+  std::size_t from = 0;
+  if (!table.empty()) {
+    const std::string header = "[" + table + "]\n";
+    from = text.find(header);
+    if (from == std::string::npos) {
+      text += "\n" + header;
+      from = text.size() - header.size();
+    }
+    from += header.size();
+  }
+  const std::size_t next = text.find("\n[", from);
+  const std::size_t end = next == std::string::npos ? text.size() : next + 1;
+  const std::size_t at = text.find(key + " =", from);
+  const std::string line = key + " = " + value + "\n";
+  if (at != std::string::npos && at < end && (at == 0 || text[at - 1] == '\n')) {
+    text.replace(at, text.find('\n', at) + 1 - at, line);
+  } else {
+    text.insert(table.empty() ? 0 : from, line);
+  }
+  return text;
+}
+
+std::string error_reading(const fs::path& p) {
+  try {
+    read_scenario_file(p);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("reliability: a glide speed outside the model's range is refused naming the key",
+          "[apps][reliability][trim]") {
+  for (const char* table : {"initial", "reference"}) {
+    for (const char* v : {"5.001", "6.0", "1e10", "1e200", "1e308", "1.7976931348623157e308"}) {
+      INFO(table << ".speed = " << v);
+      const std::string err = error_reading(scratch_file(with_key(table, "speed", v)));
+      CHECK_THAT(err, Catch::Contains(std::string("key '") + table + ".speed'") &&
+                          Catch::Contains("valid range 0 < V <= 5 m/s"));
+    }
+    INFO(table << ".speed = 5");
+    CHECK(error_reading(scratch_file(with_key(table, "speed", "0.5"))).empty());
+  }
+}
+
+TEST_CASE("reliability: whole-number keys are refused beyond their range naming the value",
+          "[apps][reliability][limits]") {
+  const struct {
+    const char *table, *key, *value, *expect;
+  } bad[] = {
+      {"", "rk4_substeps", "1001",
+       "key 'rk4_substeps' (line 1): must be a whole number 1..1000, got 1001"},
+      {"", "rk4_substeps", "1e6", "must be a whole number 1..1000, got 1e+06"},
+      {"", "rk4_substeps", "0", "must be a whole number 1..1000, got 0"},
+      {"", "rk4_substeps", "2.5", "must be a whole number 1..1000, got 2.5"},
+      {"", "rk4_substeps", "1e308", "must be a whole number 1..1000, got 1e+308"},
+      {"cvode", "max_steps", "1e19",
+       "key 'cvode.max_steps' (line 21): must be a whole number "
+       "1..9223372036854775807, got 1e+19"},
+      {"cvode", "max_steps", "9223372036854775808.0", "got 9223372036854775808"},
+      {"cvode", "max_steps", "1e300", "got 1e+300"},
+      {"cvode", "max_steps", "0.5", "got 0.5"},
+      {"cvode", "max_steps", "-1", "got -1"},
+      {"", "sample_time", "-1e-9", "key 'sample_time' (line 1): must be > 0, got -1e-09"},
+  };
+  for (const auto& b : bad) {
+    INFO(b.table << "." << b.key << " = " << b.value);
+    const std::string err = error_reading(scratch_file(with_key(b.table, b.key, b.value)));
+    CHECK_THAT(err, Catch::Contains(b.expect));
+  }
+  CHECK(error_reading(scratch_file(with_key("", "rk4_substeps", "1000"))).empty());
+  CHECK(error_reading(scratch_file(with_key("cvode", "max_steps", "9e18"))).empty());
+  const auto sc = read_scenario_file(scratch_file(with_key("cvode", "max_steps", "123456789012")));
+  CHECK(sc.cvode.max_steps == 123456789012L);
+}
+
+TEST_CASE("reliability: what is not a scenario file is refused before parsing",
+          "[apps][reliability][input]") {
+  const fs::path dir = scratch_file("").parent_path() / "a_folder.toml";
+  fs::create_directories(dir);
+  CHECK_THAT(error_reading(dir), Catch::Contains("a_folder.toml: is a directory"));
+  CHECK_THAT(error_reading("/dev/null"), Catch::Contains("/dev/null: not a regular file"));
+  CHECK_THAT(error_reading(dir / "no_such.toml"),
+             Catch::Contains("cannot read: No such file or directory"));
+  // Over 1 MB (a comment: otherwise valid).
+  const std::string big = minimal_text() + "#" + std::string(std::size_t(1) << 20, 'x') + "\n";
+  CHECK_THAT(error_reading(scratch_file(big)), Catch::Contains("beyond the limit of 1 MB"));
+}
+
+TEST_CASE("reliability: nesting that would exhaust the parser's stack is refused",
+          "[apps][reliability][input]") {
+  const auto parts = [](int n, const std::string& part) {
+    std::string s = part;
+    for (int i = 1; i < n; ++i)
+      s += "." + part;
+    return s;
+  };
+  const int n = 50000;
+  const std::string deep[] = {
+      parts(n, "a") + " = 1\n",                                   // dotted key
+      "[" + parts(n, "a") + "]\n",                                // table header
+      "[[" + parts(n, "a") + "]]\n",                              // array-of-tables header
+      "[" + parts(n, "\"q\"") + "]\n",                            // quoted parts
+      "[" + parts(n, " a ") + "]\n",                              // spaced parts
+      parts(n, "1") + " = 1\n",                                   // digit parts: not decimal points
+      "x = " + std::string(n, '[') + std::string(n, ']') + "\n",  // arrays
+      "x = " +
+          [&] {
+            std::string s;
+            for (int i = 0; i < n; ++i)
+              s += "{a=";
+            return s + "1" + std::string(n, '}');
+          }() +
+          "\n",  // inline tables
+  };
+  for (const auto& text : deep) {
+    INFO(text.substr(0, 40));
+    CHECK_THAT(error_reading(scratch_file(minimal_text() + text)),
+               Catch::Contains("refused before parsing"));
+  }
+  // Within the limits: parsed (and refused for the unknown key, by the reader, not the scanner).
+  const std::string fine[] = {"[" + parts(60, "a") + "]\n",
+                              "x = " + std::string(60, '[') + std::string(60, ']') + "\n",
+                              "description2 = \"" + parts(1000, "a") + "\"\n",
+                              "# " + parts(1000, "a") + "\n" + "t = 1.5\n"};
+  for (const auto& text : fine) {
+    INFO(text.substr(0, 40));
+    const std::string err = error_reading(scratch_file(minimal_text() + text));
+    CHECK_THAT(err, !Catch::Contains("refused before parsing"));
+  }
+}
+
+TEST_CASE("reliability: a failed write names the system's reason", "[apps][reliability][files]") {
+  // /dev/full: every write fails with ENOSPC, as on a full disk.
+  const int fd = ::open("/dev/full", O_WRONLY);
+  if (fd < 0) return;  // no /dev/full here
+  aug::apps::FdOutBuf buf(fd, "X.csv");
+  std::ostream out(&buf);
+  out.exceptions(std::ios::badbit);
+  std::string message;
+  try {
+    for (int i = 0; i < 100000; ++i)
+      out << "0.123456789,";
+    out.flush();
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  ::close(fd);
+  CHECK(message == "failed writing X.csv: No space left on device");
+}
+
+TEST_CASE("reliability: an atomic file is the old one or a complete new one",
+          "[apps][reliability][files]") {
+  const fs::path dir = scratch_file("").parent_path() / "atomic";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "t.csv";
+  aug::apps::write_text_atomically(target, "old\n");
+  {
+    aug::apps::AtomicFile a(target), b(target);  // two writers: two temporaries
+    CHECK(a.temporary() != b.temporary());
+    CHECK(fs::exists(a.temporary()));
+    a.stream() << "from a\n";
+    b.stream() << "from b\n";
+    a.commit();
+    std::ifstream in(target);
+    std::string line;
+    std::getline(in, line);
+    CHECK(line == "from a");
+    // b is destroyed without commit: its temporary goes, the file stays a's.
+  }
+  std::ifstream in(target);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(all == "from a\n");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++files;
+  }
+  CHECK(files == 1);
+  // The file has the mode of a plain creation, not mkstemp's 0600.
+  const auto perms = fs::status(target).permissions();
+  CHECK((perms & fs::perms::owner_read) != fs::perms::none);
+  const ::mode_t mask = ::umask(0);
+  ::umask(mask);
+  CHECK(((perms & fs::perms::others_read) != fs::perms::none) == ((mask & S_IROTH) == 0));
+}
+
+TEST_CASE("reliability: each input the fuzzer found is refused with a message",
+          "[apps][reliability][fuzz]") {
+  int found = 0;
+  for (const auto& e : fs::directory_iterator(kFixtures)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("fuzz_", 0) != 0) continue;
+    ++found;
+    INFO(name);
+    CHECK_THAT(error_reading(e.path()), Catch::Contains(name));
+  }
+  CHECK(found >= 1);
+}
+
+TEST_CASE("reliability: extreme values of every numeric key: refused naming a key or a finite run",
+          "[apps][reliability][property]") {
+  const struct {
+    const char *table, *key;
+  } keys[] = {{"", "duration"},
+              {"", "sample_time"},
+              {"", "rk4_substeps"},
+              {"initial", "glide_angle"},
+              {"initial", "speed"},
+              {"reference", "glide_angle"},
+              {"reference", "speed"},
+              {"controllers.stw", "c1"},
+              {"controllers.stw.pitch", "k1"},
+              {"controllers.stw.pitch", "k2"},
+              {"controllers.stw.buoyancy", "k1"},
+              {"disturbance", "a1"},
+              {"disturbance", "omega"},
+              {"envelope", "v1_min"},
+              {"envelope", "alpha_max_deg"},
+              {"actuators", "r_p1_max"},
+              {"actuators", "m_b_max"},
+              {"cvode", "rtol"},
+              {"cvode", "max_steps"},
+              {"cvode", "max_step"},
+              {"plant", "m_h"},
+              {"plant", "K_D"},
+              {"model", "m_p"}};
+  const char* values[] = {"0",   "-0.0",  "-1",    "5e-324", "1e-308", "1e-9",
+                          "0.5", "1e6",   "1e19",  "1e308",  "-1e308", "1.7976931348623157e308",
+                          "3.0", "-25.0", "89.99", "inf",    "nan",    "\"x\""};
+  for (const auto& k : keys) {
+    for (const char* v : values) {
+      const std::string where = k.table[0] ? std::string(k.table) + "." + k.key : k.key;
+      INFO(where << " = " << v);
+      const fs::path file = scratch_file(with_key(k.table, k.key, v));
+      aug::sim::Scenario sc;
+      try {
+        sc = read_scenario_file(file);
+      } catch (const ScenarioError& e) {
+        const std::string err = e.what();
+        CHECK_THAT(err, Catch::StartsWith(file.string() + ": key '"));
+        continue;
+      }
+      // Read: run it when it is short (a huge duration is the size check's, in aug_sim).
+      if (sc.loop.duration / sc.loop.sample_time > 20000 || sc.loop.rk4_substeps > 10) continue;
+      for (const auto& name : sc.controller_names()) {
+        bool finite = true;
+        const auto out = aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+          for (const auto& c : aug::sim::Columns<aug::sim::TraceRow>::list)
+            finite = finite && std::isfinite(c.get(r));
+        });
+        if (out.result.status == aug::sim::RunStatus::ok) CHECK(finite);
+      }
+    }
+  }
+}
