@@ -16,7 +16,8 @@ echo "== cascade structure (default): out/"
 
 echo "== the paper's single-loop law (sign corrected), for comparison: out/paper/"
 set +e
-./build/apps/aug_sim --scenario all --structure paper --pitch-reference step --out out/paper "$@"
+./build/apps/aug_sim --scenario nominal --scenario disturbance --scenario parameter_variation \
+  --structure paper --pitch-reference step --out out/paper "$@"
 rc=$?
 set -e
 if [ "$rc" -eq 1 ]; then
