@@ -72,3 +72,76 @@ TEST_CASE("in-place init: single loop (pitch and buoyancy)", "[control][init]") 
   check_init<SingleLoopController<float>>(good, bad, st.error().field);
   CHECK(std::string(st.error().field).find("u_b_max") != std::string::npos);
 }
+
+TEST_CASE("in-place init: the algorithm variant switches kind in its own storage",
+          "[control][init]") {
+  AlgorithmParams<float> stw = stw_gains(1.0f, 0.5f);
+  AlgorithmParams<float> vgstw = vgstw_gains(1.0f, 0.1f, 1.0f);
+  AlgorithmParams<float> variable;
+  variable.kind = Algorithm::variable_gain;
+  variable.variable_gain.beta = 1.0f;
+  variable.variable_gain.epsilon = 0.5f;
+  variable.variable_gain.delta = 0.1f;
+  variable.variable_gain.bounds.g1 = 0.2f;
+  variable.variable_gain.bounds.g2 = 0.1f;
+  REQUIRE(variable.validate().ok());
+
+  SuperTwistingAlgorithm<float> a;
+  for (const AlgorithmParams<float>* p : {&stw, &variable, &vgstw, &stw}) {
+    for (int k = 0; k < 50; ++k)  // state that init must throw away
+      (void)a.update(0.3f, 1e-3f);
+    REQUIRE(a.init(*p).ok());
+    CHECK(a.kind() == p->kind);
+    CHECK(a.state().z() == 0.0f);
+    SuperTwistingAlgorithm<float> fresh = SuperTwistingAlgorithm<float>::create(*p).value();
+    for (int k = 0; k < 100; ++k) {  // init() == create(): bit for bit
+      const float s = 0.2f * std::cos(0.05f * float(k));
+      REQUIRE(a.update(s, 1e-3f) == fresh.update(s, 1e-3f));
+    }
+  }
+
+  // Refused: the field is named and the active algorithm carries on unchanged.
+  AlgorithmParams<float> bad = variable;
+  bad.variable_gain.bounds.g1 = -1.0f;
+  SuperTwistingAlgorithm<float> copy = a;
+  const Status st = a.init(bad);
+  REQUIRE_FALSE(st.ok());
+  CHECK(std::string(st.error().field) == "g1");
+  CHECK(a.kind() == Algorithm::stw);
+  CHECK(a.update(0.1f, 1e-3f) == copy.update(0.1f, 1e-3f));
+  AlgorithmParams<float> unknown = stw;
+  unknown.kind = static_cast<Algorithm>(7);
+  const Status su = a.init(unknown);
+  REQUIRE_FALSE(su.ok());
+  CHECK(std::string(su.error().field) == "algorithm");
+}
+
+TEST_CASE("in-place init: each algorithm on its own", "[control][init]") {
+  SuperTwisting<float> s = SuperTwisting<float>::create(stw_gains(1.0f, 0.5f).stw).value();
+  for (int k = 0; k < 20; ++k)
+    (void)s.update(0.5f, 1e-3f);
+  REQUIRE(s.z() != 0.0f);
+  SuperTwistingParams<float> bad = s.params();
+  bad.k1 = -1.0f;
+  const Status refused = s.init(bad);
+  REQUIRE_FALSE(refused.ok());
+  CHECK(std::string(refused.error().field) == "k1");
+  CHECK(s.z() != 0.0f);  // unchanged
+  REQUIRE(s.init(stw_gains(2.0f, 0.5f).stw).ok());
+  CHECK(s.z() == 0.0f);
+  CHECK(s.params().k1 == 2.0f);
+
+  VariableGainSuperTwistingParams<float> vp;
+  vp.beta = 1.0f;
+  vp.epsilon = 0.5f;
+  vp.delta = 0.1f;
+  vp.bounds.g1 = 0.2f;
+  VariableGainSuperTwisting<float> v;
+  REQUIRE(v.init(vp).ok());
+  VariableGainSuperTwisting<float> fresh = VariableGainSuperTwisting<float>::create(vp).value();
+  for (int k = 0; k < 50; ++k)
+    REQUIRE(v.update(0.1f, 1e-3f) == fresh.update(0.1f, 1e-3f));
+  vp.epsilon = -1.0f;
+  CHECK_FALSE(v.init(vp).ok());
+  CHECK(v.z() == fresh.z());
+}

@@ -54,10 +54,9 @@ class BuoyancyController {
     const Status st = p.validate();
     if (!st) return st;
     params_ = p;
-    channel_ =
-        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.algorithm).value());
+    const Status built = channel_.init(p.algorithm);  // validated with p: cannot fail here
     reset();
-    return st;
+    return built;
   }
 
   const Params& params() const noexcept { return params_; }

@@ -128,14 +128,13 @@ class CascadeController {
     if (!st) return st;
     p_ = p;
     model_ = GliderModel<Scalar>(p.nominal);
-    outer_ =
-        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.outer).value());
-    inner_ =
-        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.inner).value());
+    // Each part built in place (validated with p: none can fail here).
+    Status built = outer_.init(p.outer);
+    if (built) built = inner_.init(p.inner);
     filter_ = CommandFilter<Scalar>(p.filter);
-    const Status b = buoyancy_.init(p.buoyancy);  // validated with p: cannot fail here
+    if (built) built = buoyancy_.init(p.buoyancy);
     reset();
-    return b;
+    return built;
   }
 
   /// Sampled form. The filter starts at the measured mass position on the first update. With

@@ -76,10 +76,9 @@ class PitchController {
     if (!st) return st;
     params_ = p;
     model_ = GliderModel<Scalar>(p.nominal);
-    channel_ =
-        detail::SlidingChannel<Scalar>(SuperTwistingAlgorithm<Scalar>::create(p.algorithm).value());
+    const Status built = channel_.init(p.algorithm);  // validated with p: cannot fail here
     reset();
-    return st;
+    return built;
   }
 
   const Params& params() const noexcept { return params_; }

@@ -13,6 +13,14 @@ class SlidingChannel {
   SlidingChannel() = default;
   explicit SlidingChannel(const SuperTwistingAlgorithm<Scalar>& a) noexcept : algorithm_(a) {}
 
+  /// In place (MCU start-up): the algorithm of p built in this channel, fault cleared; on an
+  /// error the channel is left unchanged.
+  [[nodiscard]] Status init(const AlgorithmParams<Scalar>& p) noexcept {
+    const Status st = algorithm_.init(p);
+    if (st) fault_ = false;
+    return st;
+  }
+
   /// Continuous form at integral z within `limits` (the object is not changed). Invalid limits
   /// (NaN, v_min > v_max) give {valid = false}.
   /// `bounds`: this sample's perturbation bounds for the variable-gain algorithm (nullptr: its

@@ -8,6 +8,7 @@
 // enumerator of Algorithm, its parameters in AlgorithmParams, and one line in the list.
 
 #include <cstddef>
+#include <cstring>
 #include <new>
 #include <type_traits>
 
@@ -156,11 +157,16 @@ class SuperTwistingAlgorithm {
   SuperTwistingAlgorithm() = default;
 
   [[nodiscard]] static Result<SuperTwistingAlgorithm> create(const Params& p) noexcept {
+    return aug::detail::create_by_init<SuperTwistingAlgorithm>(p);
+  }
+
+  /// In-place form of create() (MCU start-up: no Result chain on the stack): validates p, then
+  /// makes p.kind's algorithm the active one, built in this object's storage, reset. On an
+  /// error this object is left unchanged.
+  [[nodiscard]] Status init(const Params& p) noexcept {
     const Status st = p.validate();
-    if (!st) return st.error();
-    SuperTwistingAlgorithm a;
-    a.emplace<0>(p);
-    return a;
+    if (st) emplace<0>(p);
+    return st;
   }
 
   Algorithm kind() const noexcept { return kind_; }
@@ -221,8 +227,11 @@ class SuperTwistingAlgorithm {
     using T = typename E::type;
     static_assert(std::is_trivially_copyable<T>::value && std::is_trivially_destructible<T>::value,
                   "the algorithms are held in a union: trivially copyable and destructible");
-    ::new (static_cast<void*>(&detail::storage_get<I>(storage_)))
-        T(T::create(E::params(p)).value());
+    // Every byte defined (a copy of the union copies the bytes past a smaller alternative too).
+    std::memset(static_cast<void*>(&storage_), 0, sizeof(storage_));
+    T* a = ::new (static_cast<void*>(&detail::storage_get<I>(storage_))) T();
+    const Status st = a->init(E::params(p));  // validated by init(p): cannot fail here
+    (void)st;
     kind_ = E::kind;
   }
 

@@ -226,9 +226,15 @@ class ConstantGainSuperTwisting : public SuperTwistingState<typename P::Scalar> 
 
   /// Refuses invalid parameters with an Error naming the field ("k1", "k2", "v_max", ...).
   static Result<ConstantGainSuperTwisting> create(const Params& params) noexcept {
+    return aug::detail::create_by_init<ConstantGainSuperTwisting>(params);
+  }
+
+  /// In-place form of create() (MCU start-up: no Result chain on the stack): validates params,
+  /// then rebuilds this algorithm from them, reset. On an error it is left unchanged.
+  [[nodiscard]] Status init(const Params& params) noexcept {
     const Status st = params.validate();
-    if (!st) return st.error();
-    return ConstantGainSuperTwisting(params);
+    if (st) *this = ConstantGainSuperTwisting(params);
+    return st;
   }
 
   const Params& params() const noexcept { return params_; }

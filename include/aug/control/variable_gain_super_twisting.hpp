@@ -83,9 +83,15 @@ class VariableGainSuperTwisting : public detail::SuperTwistingState<Scalar> {
 
   /// Refuses invalid parameters with an Error naming the field ("beta", "epsilon", "g2", ...).
   static Result<VariableGainSuperTwisting> create(const Params& params) noexcept {
+    return aug::detail::create_by_init<VariableGainSuperTwisting>(params);
+  }
+
+  /// In-place form of create() (MCU start-up: no Result chain on the stack): validates params,
+  /// then rebuilds this algorithm from them, reset. On an error it is left unchanged.
+  [[nodiscard]] Status init(const Params& params) noexcept {
     const Status st = params.validate();
-    if (!st) return st.error();
-    return VariableGainSuperTwisting(params);
+    if (st) *this = VariableGainSuperTwisting(params);
+    return st;
   }
 
   const Params& params() const noexcept { return params_; }

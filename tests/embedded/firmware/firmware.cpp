@@ -4,7 +4,27 @@
 // default tuning; then, once per SysTick, the EKF predicts with the last commands and corrects
 // with the measured quantities, and the controllers update, on inputs read from volatile
 // "sensor" variables; commands and estimate go to volatile variables, so nothing is optimised
-// away. Built by tests/embedded/CMakeLists.txt (embedded_firmware test), never run.
+// away. Built by tests/embedded/CMakeLists.txt (embedded_firmware test) for its size and stack;
+// run_qemu.py runs closed_loop.cpp instead. AUG_FW_ONLY_<none|single_loop|cascade> builds the
+// image with one structure (or none) and no EKF: the flash of each structure by difference.
+
+#if defined(AUG_FW_ONLY_none)
+#define AUG_FW_SINGLE_LOOP 0
+#define AUG_FW_CASCADE 0
+#define AUG_FW_EKF 0
+#elif defined(AUG_FW_ONLY_single_loop)
+#define AUG_FW_SINGLE_LOOP 1
+#define AUG_FW_CASCADE 0
+#define AUG_FW_EKF 0
+#elif defined(AUG_FW_ONLY_cascade)
+#define AUG_FW_SINGLE_LOOP 0
+#define AUG_FW_CASCADE 1
+#define AUG_FW_EKF 0
+#else
+#define AUG_FW_SINGLE_LOOP 1
+#define AUG_FW_CASCADE 1
+#define AUG_FW_EKF 1
+#endif
 
 #include <cstdint>
 
@@ -37,51 +57,63 @@ namespace {
 
 using S = float;
 
+#if AUG_FW_SINGLE_LOOP
 SingleLoopParams<S> single_loop_params() {
   return table3_single_loop<S>(PaperScenario::nominal, Algorithm::generalized);
 }
-
+#endif
+#if AUG_FW_CASCADE
 // data/scenarios/nominal.toml [cascade.vgstw] with its [actuators] limits.
 CascadeParams<S> cascade_params() {
   return designed_cascade<S>(Algorithm::generalized);
 }
-
+#endif
 // Static storage: constructed before main, never destroyed, no heap.
+#if AUG_FW_SINGLE_LOOP
 SingleLoopController<S> g_single;
+#endif
+#if AUG_FW_CASCADE
 CascadeController<S> g_cascade;
+#endif
+#if AUG_FW_EKF
 estimation::GliderEkf<S> g_ekf;
+#endif
+// This sample's measurements, references and commands (static: off the steps' stack).
+GliderState<S> g_x;
+GliderReference<S> g_ref;
+const KnownDisturbance<S> g_no_disturbance{};
 
-GliderState<S> read_state() {
-  GliderState<S> x;
-  for (int i = 0; i < state::size; ++i)
-    x[i] = aug_fw_state[i];
-  return x;
-}
-
-GliderReference<S> read_reference() {
-  GliderReference<S> r;
-  r.pitch.theta_d = aug_fw_theta_d;
-  r.buoyancy.m_b_d = aug_fw_m_b_d;
-  return r;
-}
-
-}  // namespace
-
-// One control sample of each structure; not inlined so that -fstack-usage reports them.
-extern "C" __attribute__((noinline)) void aug_fw_single_loop_step() {
-  const ControlSample<S> out = g_single.update(read_state(), read_reference(), aug_fw_dt);
+#if AUG_FW_SINGLE_LOOP || AUG_FW_CASCADE
+void send(const ControlSample<S>& out) {
   aug_fw_w1 = out.u[input::w1];
   aug_fw_u_b = out.u[input::u_b];
   if (out.fault) aug_fw_fault = true;
 }
+#endif
 
-extern "C" __attribute__((noinline)) void aug_fw_cascade_step() {
-  const ControlSample<S> out = g_cascade.update(read_state(), read_reference(), aug_fw_dt);
-  aug_fw_w1 = out.u[input::w1];
-  aug_fw_u_b = out.u[input::u_b];
-  if (g_cascade.fault()) aug_fw_fault = true;
+void read_inputs() {
+  for (int i = 0; i < state::size; ++i)
+    g_x[i] = aug_fw_state[i];
+  g_ref.pitch.theta_d = aug_fw_theta_d;
+  g_ref.buoyancy.m_b_d = aug_fw_m_b_d;
 }
 
+}  // namespace
+
+// One control sample of each structure; not inlined so that -fstack-usage reports them. The
+// commands are returned to the caller (main), which holds them in its own frame: the step's
+// frame is then little more than the update's, which it calls with the caller's return slot.
+#if AUG_FW_SINGLE_LOOP
+extern "C" __attribute__((noinline)) ControlSample<S> aug_fw_single_loop_step() {
+  return g_single.update(g_x, g_ref, aug_fw_dt, g_no_disturbance);
+}
+#endif
+#if AUG_FW_CASCADE
+extern "C" __attribute__((noinline)) ControlSample<S> aug_fw_cascade_step() {
+  return g_cascade.update(g_x, g_ref, aug_fw_dt, g_no_disturbance);
+}
+#endif
+#if AUG_FW_EKF
 // One estimator sample: predict over dt with the commands last sent, correct with the six
 // measured quantities (pitch, pitch rate, depth, mass position and speed, ballast).
 extern "C" __attribute__((noinline)) void aug_fw_ekf_step() {
@@ -100,30 +132,44 @@ extern "C" __attribute__((noinline)) void aug_fw_ekf_step() {
     aug_fw_estimate[i] = x[i];
   if (!ok) aug_fw_fault = true;
 }
-
+#endif
 // Start-up: each controller is initialised in place (init(Params) -> Status into its global
 // storage: no Result<> copy of the ~1 KB object on the stack), in its own (not inlined)
 // function, so the parameter sets of the two never share the stack at the same time.
 // extern "C": the stack report (check_firmware.cmake) names them as entry points.
+#if AUG_FW_SINGLE_LOOP
 extern "C" __attribute__((noinline)) bool aug_fw_start_single_loop() {
   return g_single.init(single_loop_params()).ok();  // a real autopilot reports error().field
 }
-
+#endif
+#if AUG_FW_CASCADE
 extern "C" __attribute__((noinline)) bool aug_fw_start_cascade() {
   return g_cascade.init(cascade_params()).ok();
 }
-
+#endif
+#if AUG_FW_EKF
 __attribute__((noinline)) bool start_ekf() {
   estimation::GliderEkfParams<S> p;
-  p.initial_state = read_state();  // a real autopilot: the first fix, v1, v3 from the trim
+  p.initial_state = g_x;  // a real autopilot: the first fix, v1, v3 from the trim
   const auto created = estimation::GliderEkf<S>::create(p);
   if (!created) return false;
   g_ekf = created.value();
   return true;
 }
-
+#endif
 int main() {
-  if (!aug_fw_start_single_loop() || !aug_fw_start_cascade() || !start_ekf()) {
+  read_inputs();
+  bool ok = true;
+#if AUG_FW_SINGLE_LOOP
+  ok = aug_fw_start_single_loop() && ok;
+#endif
+#if AUG_FW_CASCADE
+  ok = aug_fw_start_cascade() && ok;
+#endif
+#if AUG_FW_EKF
+  ok = start_ekf() && ok;
+#endif
+  if (!ok) {
     aug_fw_fault = true;
     for (;;) {
     }
@@ -133,8 +179,15 @@ int main() {
     while (aug_fw_ticks == seen)
       __asm volatile("wfi");
     seen = aug_fw_ticks;
-    aug_fw_ekf_step();          // the estimate of this sample
-    aug_fw_cascade_step();      // the structure that flies
-    aug_fw_single_loop_step();  // the paper's, for the size comparison
+    read_inputs();
+#if AUG_FW_EKF
+    aug_fw_ekf_step();  // the estimate of this sample
+#endif
+#if AUG_FW_CASCADE
+    send(aug_fw_cascade_step());  // the structure that flies
+#endif
+#if AUG_FW_SINGLE_LOOP
+    send(aug_fw_single_loop_step());  // the paper's, for the size comparison
+#endif
   }
 }

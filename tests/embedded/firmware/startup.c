@@ -1,6 +1,8 @@
 // Minimal Cortex-M4F startup for the firmware check (linked with -nostartfiles): vector table,
 // Reset_Handler (FPU on, .data copied, .bss zeroed, static constructors run, main called) and a
 // SysTick handler that paces the control loop. No C library start-up code, no heap.
+// With AUG_FW_SEMIHOSTING (the QEMU image, semihosting.c) the SysTick runs free as a counter,
+// without interrupts, and a fault ends the emulation with a failure.
 
 #include <stdint.h>
 
@@ -31,17 +33,31 @@ void Reset_Handler(void) {
     *dst++ = 0u;
   for (InitFunction* f = __init_array_start; f < __init_array_end; ++f)
     (*f)();
+#ifdef AUG_FW_SEMIHOSTING
+  SYST_RVR = 0xFFFFFFu;  // the whole 24-bit range: aug_fw_counter() differences modulo 2^24
+  SYST_CSR = 0x5u;       // core clock, no interrupt, enable
+#else
   SYST_RVR = CORE_CLOCK_HZ / SAMPLE_RATE_HZ - 1u;
   SYST_CSR = 0x7u;  // core clock, interrupt, enable
+#endif
   main();
   for (;;) {
   }
 }
 
+#ifdef AUG_FW_SEMIHOSTING
+void aug_fw_print(const char* line);
+void aug_fw_exit(int failed);
+void Default_Handler(void) {
+  aug_fw_print("fault: an exception other than SysTick was taken\n");
+  aug_fw_exit(1);
+}
+#else
 void Default_Handler(void) {
   for (;;) {
   }
 }
+#endif
 
 void SysTick_Handler(void) {
   aug_fw_ticks = aug_fw_ticks + 1u;
