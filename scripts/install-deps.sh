@@ -2,7 +2,8 @@
 # Install the Debian packages aug needs, only those missing (idempotent).
 # Usage: scripts/install-deps.sh [--plots] [--embedded] [--bench] [--fuzz]
 #   --plots     also python3-matplotlib (the figure tool)
-#   --embedded  also the arm-none-eabi cross toolchain (the microcontroller build test)
+#   --embedded  also the arm-none-eabi cross toolchain and qemu-system-arm (the microcontroller
+#               build test, the emulated firmware)
 #   --bench     also libbenchmark-dev and hyperfine (scripts/bench.sh)
 #   --fuzz      also clang and libclang-rt-14-dev (libFuzzer: the `fuzz` ctest, tests/fuzz/)
 set -euo pipefail
@@ -12,10 +13,11 @@ pkgs=(cmake g++ make libeigen3-dev libsundials-dev catch2 libtomlplusplus-dev li
 for arg in "$@"; do
   case "$arg" in
     --plots) pkgs+=(python3-matplotlib) ;;
-    --embedded) pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi) ;;
+    --embedded) pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
+                       qemu-system-arm) ;;
     --bench) pkgs+=(libbenchmark-dev hyperfine) ;;
     --fuzz) pkgs+=(clang libclang-rt-14-dev) ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
     *) echo "install-deps.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
