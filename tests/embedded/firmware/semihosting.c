@@ -33,7 +33,8 @@ void aug_fw_exit(int failed) {
                                                              : ADP_Stopped_ApplicationExit));
 }
 
-// 1 + 2 n instructions (mov; n times subs + bne), timed like an update: "C <instructions> <ticks>".
+// 2 + 2 n instructions (movw, movt; n times subs + bne) with n = 100000, timed like an update:
+// "C <instructions> <ticks> <ticks of an empty measurement>".
 static void calibrate(void) {
   const uint32_t t0 = aug_fw_counter();
   __asm volatile(
@@ -57,7 +58,7 @@ static void calibrate(void) {
   while (k)
     *p++ = d[--k];
   *p++ = ' ';
-  *p++ = (char)('0' + (empty > 9u ? 9u : empty));  // ticks of an empty measurement (0 or 1)
+  *p++ = (char)('0' + (empty > 9u ? 9u : empty));  // 0 or 1: a read costs a few instructions
   *p++ = '\n';
   *p = '\0';
   aug_fw_print(buf);
