@@ -29,7 +29,7 @@ set_tests_properties(embedded_firmware PROPERTIES LABELS embedded TIMEOUT 900 PR
 # QEMU (mps2-an386, Cortex-M4F) and compared with this host build of the same source
 # (run_qemu.py states the tolerance); skipped (exit 77) without qemu-system-arm.
 add_executable(embedded_closed_loop_host firmware/closed_loop.cpp firmware/closed_loop_host.cpp)
-target_link_libraries(embedded_closed_loop_host PRIVATE aug::aug)
+target_link_libraries(embedded_closed_loop_host PRIVATE aug::aug aug_project_options)
 # The target's floating-point semantics: no contraction into FMA, no SIMD reordering in Eigen.
 target_compile_definitions(embedded_closed_loop_host PRIVATE EIGEN_DONT_VECTORIZE)
 target_compile_options(embedded_closed_loop_host PRIVATE -ffp-contract=off)

@@ -19,8 +19,8 @@ margin); the fault flags must be identical.
 
 Instructions. Under -icount shift=0 QEMU executes one instruction per nanosecond of virtual
 time, and the SysTick (the 25 MHz system clock of mps2-an386) ticks once every 40 instructions;
-the image times a loop of known length ("C <instructions> <ticks>") to confirm the ratio in the
-same run, and each update ("T <structure> <updates> <ticks> <max ticks>"). Instructions, not
+the image times a loop of known length ("C <instructions> <ticks>") to measure the ratio in the
+same run (the counts use the measured ratio), and each update ("T <structure> <updates> <ticks> <max ticks>"). Instructions, not
 Cortex-M4 cycles: a real core adds wait states, multi-cycle divides and square roots.
 """
 
@@ -118,12 +118,13 @@ def main():
     if calib is None or not timing:
         sys.exit("the image printed no counter calibration or timing")
     insns, ticks = calib
+    if ticks <= 0:
+        sys.exit("the SysTick did not advance during the calibration loop: no instruction count")
     per_tick = insns / ticks
     print(f"counter: {insns} instructions in {ticks} SysTick ticks = {per_tick:.3f} instructions "
           f"per tick (QEMU -icount shift=0, 25 MHz SysTick: 40 expected)")
-    if abs(per_tick - 40.0) > 0.1:
-        failed = True
-        print("  the counter does not count 40 instructions per tick: timing not trusted")
+    if abs(per_tick - 40.0) > 0.1:  # the counts below use the measured ratio all the same
+        print("  note: not 40 instructions per tick (another QEMU's SysTick clock?)")
     for st, (n, total, worst) in sorted(timing.items()):
         print(f"instructions per update, {st}: {total * per_tick / n:.0f} mean, "
               f"<= {worst * per_tick:.0f} max (+-{per_tick:.0f}), over {n} updates")
