@@ -636,10 +636,12 @@ inline void read_mission(Section s, sim::Scenario& sc, const Actuators& act) {
 inline void read_energy(Section s, sim::EnergyModel& e) {
   e.pump_efficiency = s.number("pump_efficiency", e.pump_efficiency);
   e.valve_power = s.number("valve_power", e.valve_power);
+  e.valve_rate = s.number("valve_rate", e.valve_rate);
   e.drive_efficiency = s.number("drive_efficiency", e.drive_efficiency);
   e.regeneration = s.flag("regeneration", e.regeneration);
   e.regeneration_efficiency = s.number("regeneration_efficiency", e.regeneration_efficiency);
   e.hotel_power = s.number("hotel_power", e.hotel_power);
+  e.deadband = s.number("deadband", e.deadband);
   if (const Status st = e.validate(); !st) {
     const std::string f = st.error().field;
     s.fail(f.substr(f.find('.') + 1), to_message(st.error()));

@@ -192,16 +192,17 @@ PY
   echo "\`sawtooth\`: 5 yos between 5 m and 50 m at +-25 deg and 0.3 m/s through the water, then a"
   echo "climb to 1 m (docs/scenarios.md \"Missions\"); \`sawtooth_shear\`: the same in a current of"
   echo "+0.2 m/s (with the heading) at the surface to -0.1 m/s at 50 m. Cascade, RK4, Ts = 1 ms,"
-  echo "energy with the \`[energy]\` defaults (pump efficiency 0.5, valve 1 W while pumping in, drive"
+  echo "energy with the \`[energy]\` defaults (pump efficiency 0.5, valve 1 W while open, 24.4 cm^3/s, 1 cm^3 play, drive"
   echo "efficiency 0.5, hotel 0.5 W; docs/model.md \"Energy\"). Totals over the yos of yos.csv"
   echo "(docs/metrics.md \"Per yo\"); energy per km over ground."
   echo
   mission_table "$tmp/mission/yos.csv" "$tmp/mission/metrics.csv"
   echo
-  echo "Most of the pump's energy is the valve's 1 W while pumping in: the super-twisting buoyancy"
-  echo "loop's command keeps changing sign around the trim, so the ballast rises for a large share of"
-  echo "the samples (the hydraulic work of a 0.095 kg swap at 50 m is g z dm / 0.5 = 93 J per yo). An"
-  echo "ideal continuous pump is the plant here; a real pump's deadband (issue 13) would not chatter."
+  echo "The pump's energy is mostly the hydraulic work of the ballast swaps (0.095 kg at 50 m:"
+  echo "g z dm / 0.5 = 93 J per yo): the valve is priced by the volume let in (1 W for dV / 24.4 cm^3/s)"
+  echo "and the meter sees the ballast through the engine's 1 cm^3 play, so the sample-to-sample"
+  echo "reversals of the ideal actuators' sliding-mode u_b cost nothing, as no real pump runs for them"
+  echo "(docs/model.md \"Energy\": the measurement against the servo pump, and the meter before)."
   echo
   for sc in sawtooth sawtooth_shear; do
     for fig in mission_path energy_per_yo mission_traces; do

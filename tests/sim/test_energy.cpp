@@ -27,6 +27,7 @@ TEST_CASE("pump energy of a known pumping profile at a known depth, by hand", "[
   e.pump_efficiency = 0.4;
   e.valve_power = 2.0;
   e.hotel_power = 0;
+  e.deadband = 0;  // the bare meter: every change of m_b is the engine's
   const double g = 9.81;
   EnergyAccumulator acc(e, 9.0, g);
   // Pump 0.1 kg of sea water out at 200 m over 100 s, rows every 1 s.
@@ -35,19 +36,22 @@ TEST_CASE("pump energy of a known pumping profile at a known depth, by hand", "[
   // W = p dV / eta = (rho g z) (dm / rho) / eta = g z dm / eta.
   const double by_hand = g * 200.0 * 0.1 / 0.4;  // 490.5 J
   CHECK(acc.use().pump == Approx(by_hand).epsilon(1e-9));
-  // Then pump 0.05 kg in over 30 s: the valve's 2 W for 30 s, whatever the depth.
+  // Then let 0.05 kg in over 30 s: the valve's 2 W for the time 0.05 kg takes at valve_rate
+  // (48.78 cm^3 at 24.4 cm^3/s: 2.0 s), whatever the depth and however slowly m_b rises.
   for (int k = 1; k <= 30; ++k)
     acc.add(row(100 + k, 200.0, 0.9 + 0.05 * k / 30.0));
-  CHECK(acc.use().pump == Approx(by_hand + 2.0 * 30).epsilon(1e-9));
+  const double valve = 2.0 * (0.05 / 1.025e-3) / 24.4;  // 4.0 J
+  CHECK(acc.use().pump == Approx(by_hand + valve).epsilon(1e-9));
   // Holding the ballast costs nothing; at the surface (z = 0) pumping out costs nothing.
   acc.add(row(140, 200.0, 0.95));
-  CHECK(acc.use().pump == Approx(by_hand + 60).epsilon(1e-9));
+  CHECK(acc.use().pump == Approx(by_hand + valve).epsilon(1e-9));
   CHECK(acc.use().drive == 0);
   CHECK(acc.use().hotel == 0);
 }
 
 TEST_CASE("pumping out across depths uses the interval's mean depth", "[sim][energy]") {
   EnergyModel e;  // eta 0.5
+  e.deadband = 0;
   EnergyAccumulator acc(e, 9.0, 9.81);
   acc.add(row(0, 100.0, 1.0));
   acc.add(row(10, 110.0, 0.9));  // 0.1 kg out between 100 and 110 m
@@ -102,4 +106,57 @@ TEST_CASE("the hotel load is power times time; bad parameters are named", "[sim]
   e.pump_efficiency = 0.5;
   e.hotel_power = -1;
   CHECK(std::string(e.validate().error().field) == "energy.hotel_power");
+}
+
+TEST_CASE("the pump's play: chattering costs nothing, a steady pumping what it moves",
+          "[sim][energy]") {
+  EnergyModel e;
+  e.deadband = 2.0;  // [cm^3]
+  e.valve_power = 1.0;
+  e.hotel_power = 0;
+  e.pump_efficiency = 0.5;
+  const double g = 9.81, kg_per_cm3 = 1.025e-3, half = 0.5 * 2.0 * kg_per_cm3;
+  {
+    // A sliding-mode ballast command reversing every sample: m_b alternates by 0.5 cm^3 at 50 m
+    // for 100 s (1 ms samples). The bare meter (deadband 0) charges the valve for every step in
+    // (50000 x 0.5 cm^3 at 24.4 cm^3/s) and the pumping out of every step; the play: nothing.
+    EnergyModel bare = e;
+    bare.deadband = 0;
+    EnergyAccumulator acc(e, 9.0, g, kg_per_cm3), raw(bare, 9.0, g, kg_per_cm3);
+    for (int k = 0; k <= 100000; ++k) {
+      const TraceRow r = row(1e-3 * k, 50.0, 1.0 + (k % 2) * 0.5 * kg_per_cm3);
+      acc.add(r);
+      raw.add(r);
+    }
+    CHECK(acc.use().pump == 0);
+    CHECK(raw.use().pump ==
+          Approx(50000 * 0.5 / 24.4 + 50000 * g * 50.0 * 0.5 * kg_per_cm3 / 0.5).epsilon(1e-6));
+  }
+  {
+    // Pumping 0.1 kg out at 200 m over 100 s, then 0.05 kg back in over 50 s: the engine's
+    // ballast lags by the half play, so out: g z (0.1 - half) / eta; in: it starts once m_b
+    // has risen by the whole play, so the valve lets 0.05 kg - 2 half in.
+    EnergyAccumulator acc(e, 9.0, g, kg_per_cm3);
+    for (int k = 0; k <= 1000; ++k)
+      acc.add(row(0.1 * k, 200.0, 1.0 - 1e-4 * k));
+    CHECK(acc.use().pump == Approx(g * 200.0 * (0.1 - half) / 0.5).epsilon(1e-9));
+    for (int k = 1; k <= 500; ++k)
+      acc.add(row(100 + 0.1 * k, 200.0, 0.9 + 1e-4 * k));
+    const double valve = 1.0 * ((0.05 - 2 * half) / kg_per_cm3) / 24.4;
+    CHECK(acc.use().pump == Approx(g * 200.0 * (0.1 - half) / 0.5 + valve).epsilon(1e-9));
+  }
+  {
+    // A chatter superposed on a steady intake: only the intake is paid for.
+    EnergyAccumulator acc(e, 9.0, g, kg_per_cm3);
+    for (int k = 0; k <= 100000; ++k)
+      acc.add(row(1e-3 * k, 50.0, 1.0 + 1e-6 * k + (k % 2) * 0.5 * kg_per_cm3));
+    // The engine rises once m_b (with its chatter peak) is half the play above the start, then
+    // follows the peaks: it lets in the 0.1 kg of the intake plus the chatter's 0.5 cm^3 minus
+    // the half play, once; the 50000 reversals cost nothing.
+    const double in = 0.1 + 0.5 * kg_per_cm3 - half;
+    CHECK(acc.use().pump == Approx(1.0 * (in / kg_per_cm3) / 24.4).epsilon(1e-3));
+  }
+  EnergyModel bad;
+  bad.deadband = -1;
+  CHECK(std::string(bad.validate().error().field) == "energy.deadband");
 }

@@ -2,9 +2,16 @@
 // The energy bill of a run (docs/model.md "Energy"): what the buoyancy pump, the moving-mass drive
 // and the hotel load draw from the battery, accumulated from consecutive trace rows (sim layer:
 // the controller never sees it). Per interval [t_prev, t] of the trace:
-//   pump, pumping out (m_b falls by dm > 0): the volume dm / rho pushed out against the ambient
-//         gauge pressure rho g z: E = g z dm / eta_pump (z: the interval's mean depth, >= 0);
-//   pump, pumping in (m_b rises): the sea pushes the water in; a valve/idle power for the time;
+//   pump: the ballast the engine moves is m_b seen through a play (backlash) of width
+//         `deadband`: a back-and-forth of m_b smaller than it (the sample-to-sample chattering of
+//         an ideal actuator driven by a sliding-mode law: ~1e-4 cm^3 a sample) moves nothing, as
+//         no real pump or valve runs for it; a steady change passes through, deadband/2 late;
+//   pump, pumping out (the engine's ballast falls by dm > 0): the volume dm / rho pushed out
+//         against the ambient gauge pressure rho g z: E = g z dm / eta_pump (mean depth, >= 0);
+//   pump, pumping in (it rises by dm): the sea pushes the water in through a valve open for
+//         dV / valve_rate (dV = dm / kg_per_cm3): E = valve_power dV / valve_rate; priced by the
+//         volume, not by the samples in which m_b rises (which a chattering ideal actuator makes
+//         half of all samples whatever the volume);
 //   drive: the force along the rail F = m_p (r_p1_ddot + g sin(theta)) (inertia and the rail's
 //         share of the mass's weight) times the travel dr: E = F dr / eta_drive when F dr > 0,
 //         else -eta_regen |F dr| with regeneration, 0 without (a lead screw holds for free);
@@ -22,10 +29,12 @@ namespace aug::sim {
 struct EnergyModel {
   double pump_efficiency = 0.5;   ///< hydraulic work / electrical energy pumping out
   double valve_power = 1.0;       ///< [W] while pumping in (valve open, pump idle)
+  double valve_rate = 24.4;       ///< [cm^3/s] the valve's inflow (0.025 kg/s at 1025 kg/m^3)
   double drive_efficiency = 0.5;  ///< mechanical work / electrical energy of the drive
   bool regeneration = false;      ///< the drive returns energy when the load pushes it
   double regeneration_efficiency = 0.5;
   double hotel_power = 0.5;  ///< [W] constant
+  double deadband = 1.0;     ///< [cm^3] play of the pump/valve: smaller back-and-forth is free
 
   [[nodiscard]] Status validate() const noexcept {
     const auto fraction = [](double v) { return std::isfinite(v) && v > 0 && v <= 1; };
@@ -39,6 +48,10 @@ struct EnergyModel {
       return Error{"energy.valve_power", "must be >= 0 W", valve_power};
     if (!std::isfinite(hotel_power) || hotel_power < 0)
       return Error{"energy.hotel_power", "must be >= 0 W", hotel_power};
+    if (!std::isfinite(valve_rate) || !(valve_rate > 0))
+      return Error{"energy.valve_rate", "must be > 0 cm^3/s", valve_rate};
+    if (!std::isfinite(deadband) || deadband < 0 || deadband > 1000)
+      return Error{"energy.deadband", "must be in 0..1000 cm^3", deadband};
     return Ok{};
   }
 };
@@ -54,22 +67,32 @@ struct EnergyUse {
 /// Accumulates EnergyUse over trace rows fed in time order (no allocation).
 class EnergyAccumulator {
  public:
-  /// m_p: the moving mass [kg]; g [m/s^2].
-  EnergyAccumulator(const EnergyModel& model, double m_p, double g) noexcept
-      : e_(model), m_p_(m_p), g_(g) {}
+  /// m_p: the moving mass [kg]; g [m/s^2]; kg_per_cm3: ballast mass of a cm^3 (rho 1e-6).
+  EnergyAccumulator(const EnergyModel& model, double m_p, double g,
+                    double kg_per_cm3 = 1.025e-3) noexcept
+      : e_(model),
+        m_p_(m_p),
+        g_(g),
+        half_play_(0.5 * model.deadband * kg_per_cm3),
+        valve_j_per_kg_(model.valve_power / (model.valve_rate * kg_per_cm3)) {}
 
   /// The interval from the previous row to r: the commands of the previous row were held over it.
   void add(const TraceRow& r) noexcept {
-    const Sample now{
-        r.t, r.x[state::m_b], r.x[state::z], r.x[state::r_p1], r.x[state::theta], r.w1 + r.delta1};
+    Sample now{
+        r.t, r.x[state::m_b], r.x[state::z], r.x[state::r_p1], r.x[state::theta], r.w1 + r.delta1,
+        0.0};
+    // The engine's ballast: m_b through the play (it moves only when m_b pushes it).
+    now.m_engine = has_prev_
+                       ? std::clamp(prev_.m_engine, now.m_b - half_play_, now.m_b + half_play_)
+                       : now.m_b;
     if (has_prev_) {
       const double dt = now.t - prev_.t;
-      const double dm = now.m_b - prev_.m_b;
+      const double dm = now.m_engine - prev_.m_engine;
       if (dm < 0) {
         const double z = std::max(0.0, 0.5 * (now.z + prev_.z));
         use_.pump += g_ * z * (-dm) / e_.pump_efficiency;  // (rho g z) (dm / rho) / eta
       } else if (dm > 0) {
-        use_.pump += e_.valve_power * dt;
+        use_.pump += valve_j_per_kg_ * dm;  // valve_power x the time dV / valve_rate
       }
       const double dr = now.r_p1 - prev_.r_p1;
       const double theta = 0.5 * (now.theta + prev_.theta);
@@ -90,10 +113,10 @@ class EnergyAccumulator {
  private:
   /// What one interval needs of a row (the held command: w1 + delta1, the mass's acceleration).
   struct Sample {
-    double t, m_b, z, r_p1, theta, r_p1_ddot;
+    double t, m_b, z, r_p1, theta, r_p1_ddot, m_engine;
   };
   EnergyModel e_;
-  double m_p_, g_;
+  double m_p_, g_, half_play_, valve_j_per_kg_;
   Sample prev_{};
   bool has_prev_ = false;
   EnergyUse use_{};

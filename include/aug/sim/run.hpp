@@ -98,7 +98,7 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
     z_dot_leg[0] = trim_z_dot({sc.mission.dive_glide_angle, sc.mission.dive_speed});
     z_dot_leg[1] = trim_z_dot({sc.mission.climb_glide_angle, sc.mission.climb_speed});
   }
-  EnergyAccumulator energy(sc.energy, sc.plant.m_p, sc.plant.g);
+  EnergyAccumulator energy(sc.energy, sc.plant.m_p, sc.plant.g, sc.loop.ocean.rho_ref * 1e-6);
   std::optional<YoLog> yos;
   if constexpr (mission) yos.emplace(sc.mission);
   auto rec = [&](TraceRow r) {
