@@ -384,8 +384,12 @@ int main(int argc, char** argv) {
   for (const auto& r : runs)
     if (r.mission && r.result.status != sim::RunStatus::envelope &&
         r.result.status != sim::RunStatus::solver)
-      std::printf("%s %s: mission %s, %zu yos flown\n", r.scenario.c_str(), r.controller.c_str(),
-                  r.mission_complete ? "complete" : "cut short by the duration", r.yos.size());
+      std::printf(
+          "%s %s: mission %s, %zu yos flown, %.0f m over ground, %.3g kJ/km, worst leg's "
+          "glide-angle error %.3g deg\n",
+          r.scenario.c_str(), r.controller.c_str(),
+          r.mission_complete ? "complete" : "cut short by the duration", r.yos.size(),
+          r.metrics.distance_ground, r.metrics.energy_per_km / 1000, r.metrics.leg_xi_error_max);
   std::printf("traces and metrics.csv written to %s\n", out_dir.c_str());
   const bool all_ok = std::all_of(runs.begin(), runs.end(), [](const RunRecord& r) {
     // A saturated or stalled run completed: its status warns, the exit code does not fail it.

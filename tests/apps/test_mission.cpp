@@ -3,6 +3,7 @@
 // is refused naming the key.
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -93,6 +94,34 @@ void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
   CHECK(z_max == Approx(50 + out.yos[2].overshoot_bottom).margin(0.05));
   CHECK(z_min <= 1.0);  // the surfacing ends at surface_depth
   CHECK(z_min > 0.9);
+  // metrics.csv describes the whole mission: the worst leg, the sums over the yos (the last yo
+  // alone, which climbs on to the surface, is a fifth of the distance).
+  const aug::sim::Metrics& m = out.metrics;
+  double xi_max = 0, overshoot = 0, distance = 0, energy = 0;
+  for (const auto& y : out.yos) {
+    xi_max = std::max({xi_max, y.xi_error_dive_max, y.xi_error_climb_max});
+    overshoot = std::max(overshoot, y.overshoot_bottom);
+    if (std::isfinite(y.overshoot_top)) overshoot = std::max(overshoot, y.overshoot_top);
+    distance += y.distance_ground;
+    energy += y.E_total;
+  }
+  CHECK(m.yos_complete == 5);
+  CHECK(m.leg_xi_error_max == Approx(xi_max));
+  CHECK(m.leg_xi_error_max < 0.5);
+  CHECK(m.overshoot_max == Approx(overshoot));
+  CHECK(m.distance_ground == Approx(distance));
+  CHECK(m.distance_ground > 4 * out.yos.back().distance_ground);
+  CHECK(m.E_total == Approx(energy));
+  CHECK(m.energy_per_km == Approx(energy / (distance / 1000)));
+  CHECK(m.leg_xi_settling_max < 60);  // every leg settles within the 60 s transient
+  CHECK(std::isnan(m.theta_sse));     // the single-manoeuvre metrics do not apply
+  CHECK(std::isnan(m.theta_settling_time));
+  // The pump's bill is the hydraulic work of the swaps (0.095 kg pumped out at 50 m: 93 J at
+  // eta 0.5), not the ideal actuators' chattering (the first meter: ~465 J a yo, mostly valve).
+  for (std::size_t i = 1; i + 1 < out.yos.size(); ++i) {
+    CHECK(out.yos[i].E_pump > 85);
+    CHECK(out.yos[i].E_pump < 110);
+  }
 }
 }  // namespace
 

@@ -45,6 +45,23 @@ struct Metrics {
   double depth_rate_settling_time = nan;  ///< [s] |z_dot - z_dot_ref| into its band
   double mass_settled_travel_rate = nan;  ///< [m/min] mass travel per minute after pitch settling
   double pump_switch_rate = nan;  ///< [1/min] changes of sign(u_b) per minute after m_em settling
+  // The whole run (any run; a mission's are its totals, the sums of yos.csv):
+  double distance_ground = 0;  ///< [m] horizontal displacement over ground
+  double distance_water = 0;   ///< [m] the same through the water
+  double E_pump = 0;           ///< [J] docs/model.md "Energy"
+  double E_drive = 0;          ///< [J]
+  double E_hotel = 0;          ///< [J]
+  double E_total = 0;          ///< [J]
+  double energy_per_km = nan;  ///< [J/km] E_total per km of |distance_ground|
+  double mass_travel = 0;      ///< [m] sum |d r_p1|
+  double ballast_pumped = 0;   ///< [kg] sum |d m_b|
+  // A mission's legs (NaN without [mission]; yo_log.hpp's apply_mission):
+  double yos_complete = nan;          ///< yos flown to their end
+  double leg_xi_error_max = nan;      ///< [deg] worst leg's max |xi - xi_target| after transient
+  double leg_xi_error_mean = nan;     ///< [deg] mean over every leg's rows after the transient
+  double leg_xi_settling_max = nan;   ///< [s] worst leg's glide-angle settling after its switch
+  double overshoot_max = nan;         ///< [m] worst depth overshoot at an inflection
+  double leg_depth_rate_error = nan;  ///< [m/s] mean |z_dot - z_dot_ref| after the transients
 };
 
 /// A stall: the speed through the water below speed_fraction x the reference trim's speed
@@ -167,6 +184,11 @@ class MetricsAccumulator {
     if (m_em_.just_entered() || (m_em_.inside() && crossing(r.t))) buoyancy_.restart(r.t);
     const bool steady = r.t >= steady_from_;
     if (rows_ > 0) {
+      const double dx = r.x[state::x] - prev_.x[state::x];
+      m_.distance_ground += dx;
+      m_.distance_water += dx - 0.5 * (r.u_water + prev_.u_water) * (r.t - prev_.t);
+      m_.mass_travel += std::abs(r.x[state::r_p1] - prev_.x[state::r_p1]);
+      m_.ballast_pumped += std::abs(r.x[state::m_b] - prev_.x[state::m_b]);
       m_.iae_theta += 0.5 * (e_theta_prev_ + e_theta) * (r.t - prev_.t);
       m_.w1_total_variation += std::abs(r.w1 - prev_.w1);
       m_.u_b_total_variation += std::abs(r.u_b - prev_.u_b);
@@ -203,6 +225,13 @@ class MetricsAccumulator {
     Metrics m = m_;
     if (rows_ == 0) return Metrics{};
     const double t_end = prev_.t;
+    // The energy columns of the rows are running totals from 0 at the first row.
+    m.E_pump = prev_.E_pump;
+    m.E_drive = prev_.E_drive;
+    m.E_hotel = prev_.E_hotel;
+    m.E_total = m.E_pump + m.E_drive + m.E_hotel;
+    if (std::abs(m.distance_ground) > 0)
+      m.energy_per_km = m.E_total / (std::abs(m.distance_ground) / 1000);
     if (completed) {
       m.theta_settling_time = theta_.time();
       m.m_em_settling_time = m_em_.time();
@@ -290,7 +319,7 @@ struct MetricColumn {
 
 template <>
 struct Columns<Metrics> {
-  static constexpr std::array<MetricColumn, 24> list{{
+  static constexpr std::array<MetricColumn, 39> list{{
       {"theta_settling_time", "s", "entry into the pitch band for good (completed runs)",
        &Metrics::theta_settling_time},
       {"theta_sse", "rad", "mean |theta - theta_target| over the last 10 s", &Metrics::theta_sse},
@@ -341,6 +370,35 @@ struct Columns<Metrics> {
       {"pump_switch_rate", "1/min",
        "changes of sign(u_b) (on, off, reversed) per minute after the net buoyancy settled",
        &Metrics::pump_switch_rate},
+      {"distance_ground", "m", "horizontal displacement over ground over the run",
+       &Metrics::distance_ground},
+      {"distance_water", "m",
+       "horizontal displacement through the water (distance_ground minus the water's drift)",
+       &Metrics::distance_water},
+      {"E_pump", "J", "buoyancy pump energy over the run (pumping out + valve)", &Metrics::E_pump},
+      {"E_drive", "J", "moving-mass drive energy over the run", &Metrics::E_drive},
+      {"E_hotel", "J", "hotel load over the run", &Metrics::E_hotel},
+      {"E_total", "J", "all consumers over the run", &Metrics::E_total},
+      {"energy_per_km", "J/km", "E_total per km of abs(distance_ground)", &Metrics::energy_per_km},
+      {"mass_travel", "m", "sum of abs(d r_p1) over the run", &Metrics::mass_travel},
+      {"ballast_pumped", "kg", "sum of abs(d m_b) over the run", &Metrics::ballast_pumped},
+      {"yos_complete", "1", "missions: yos flown to their end (nan without [mission])",
+       &Metrics::yos_complete},
+      {"leg_xi_error_max", "deg",
+       "missions: the worst leg's max abs(xi - xi_target) after its transient",
+       &Metrics::leg_xi_error_max},
+      {"leg_xi_error_mean", "deg",
+       "missions: mean abs(xi - xi_target) over every leg's rows after its transient",
+       &Metrics::leg_xi_error_mean},
+      {"leg_xi_settling_max", "s",
+       "missions: the worst leg's glide-angle settling time after its switch (nan: a leg ended "
+       "outside its band)",
+       &Metrics::leg_xi_settling_max},
+      {"overshoot_max", "m", "missions: the worst depth overshoot at an inflection (bottom or top)",
+       &Metrics::overshoot_max},
+      {"leg_depth_rate_error", "m/s",
+       "missions: mean abs(z_dot - z_dot_ref) over every leg's rows after its transient",
+       &Metrics::leg_depth_rate_error},
   }};
 };
 

@@ -137,6 +137,7 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
     out.mission_complete = out.result.status == RunStatus::ok && refs.complete();
     yos->finish(out.mission_complete);
     out.yos = yos->yos();
+    yos->apply_to(out.metrics);  // the whole mission's, not the last leg's
   }
   if (out.result.status == RunStatus::ok && std::isfinite(out.metrics.saturated_time)) {
     out.result.status = RunStatus::saturated;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "aug/sim/columns.hpp"
+#include "aug/sim/metrics.hpp"
 #include "aug/sim/mission.hpp"
 #include "aug/sim/trace.hpp"
 
@@ -102,6 +103,15 @@ class YoLog {
     } else {
       start(r);
     }
+    // A switch of the references (dive <-> climb; the surfacing goes on with the climb's trim)
+    // closes the leg's glide-angle settling and starts the next leg's.
+    if (r.leg != prev_leg_ &&
+        !(prev_leg_ == double(int(Leg::climb)) && r.leg == double(int(Leg::surfacing)))) {
+      if (prev_leg_ >= 0) close_leg(true);
+      switch_t_ = r.t;
+      leg_xi_ = detail::SettlingTracker(tolerance_.xi);
+    }
+    leg_xi_.add(r.t, std::abs(r.xi - r.xi_target));
     if (r.leg != prev_leg_) {
       leg_start_ = r.t;
       prev_leg_ = r.leg;
@@ -118,6 +128,13 @@ class YoLog {
       acc.sum += e;
       acc.max = std::max(acc.max, e);
       ++acc.n;
+      all_.sum += e;
+      all_.max = std::max(all_.max, e);
+      ++all_.n;
+      if (std::isfinite(r.z_dot_ref)) {
+        z_dot_error_sum_ += std::abs(r.z_dot - r.z_dot_ref);
+        ++z_dot_rows_;
+      }
     }
     prev_ = now;
     has_prev_ = true;
@@ -125,11 +142,41 @@ class YoLog {
 
   /// Ends the log; `completed`: the last yo reached its end (the mission finished).
   void finish(bool completed) {
-    if (has_prev_) close(completed, prev_);
+    if (has_prev_) {
+      close(completed, prev_);
+      close_leg(completed);
+    }
     has_prev_ = false;
   }
 
   const std::vector<YoStats>& yos() const noexcept { return yos_; }
+
+  /// The whole mission's leg metrics into `m` (after finish()); the single-manoeuvre metrics
+  /// that judge one step (settling from t = 0, the last 10 s and 20 s windows) do not apply to
+  /// a mission and become NaN (docs/metrics.md "Missions").
+  void apply_to(Metrics& m) const {
+    constexpr double nan = Metrics::nan;
+    for (double Metrics::*f :
+         {&Metrics::theta_settling_time, &Metrics::theta_sse, &Metrics::m_em_settling_time,
+          &Metrics::m_em_sse, &Metrics::s1_band, &Metrics::s_m_band, &Metrics::s2_band,
+          &Metrics::mass_travel_rate, &Metrics::ballast_pumped_rate, &Metrics::speed_mean,
+          &Metrics::depth_rate_mean, &Metrics::depth_rate_error, &Metrics::xi_settling_time,
+          &Metrics::speed_settling_time, &Metrics::depth_rate_settling_time,
+          &Metrics::mass_settled_travel_rate, &Metrics::pump_switch_rate})
+      m.*f = nan;
+    double complete = 0, overshoot = nan;
+    for (const YoStats& y : yos_) {
+      complete += y.complete;
+      for (double o : {y.overshoot_bottom, y.overshoot_top})
+        if (std::isfinite(o)) overshoot = std::isfinite(overshoot) ? std::max(overshoot, o) : o;
+    }
+    m.yos_complete = complete;
+    m.overshoot_max = overshoot;
+    m.leg_xi_error_max = all_.n > 0 ? all_.max : nan;
+    m.leg_xi_error_mean = all_.n > 0 ? all_.sum / double(all_.n) : nan;
+    m.leg_xi_settling_max = legs_settled_ && legs_ > 0 ? worst_settling_ : nan;
+    m.leg_depth_rate_error = z_dot_rows_ > 0 ? z_dot_error_sum_ / double(z_dot_rows_) : nan;
+  }
 
  private:
   struct Error {
@@ -142,6 +189,19 @@ class YoLog {
     std::array<double, 3> E{};
   };
   static double nan_to(double v) { return std::isfinite(v) ? v : -1e300; }
+
+  /// Ends a leg's settling: the time from its switch to its entry into the band for good; a leg
+  /// that ended outside it never settled. `ended`: the leg flew to its inflection (a leg cut
+  /// short counts only if it had settled).
+  void close_leg(bool ended) {
+    if (leg_xi_.inside()) {
+      worst_settling_ = std::max(worst_settling_, leg_xi_.time() - switch_t_);
+      ++legs_;
+    } else if (ended) {
+      legs_settled_ = false;
+      ++legs_;
+    }
+  }
 
   void start(const TraceRow& r) {
     cur_ = YoStats{};
@@ -179,6 +239,15 @@ class YoLog {
   double prev_leg_ = -1, leg_start_ = 0;
   std::array<double, 3> E0_{};
   Error dive_{}, climb_{};
+  // The whole mission: every leg's rows after the transient, and the legs' settling.
+  Error all_{};
+  double z_dot_error_sum_ = 0;
+  long z_dot_rows_ = 0;
+  SettlingTolerance tolerance_{};
+  detail::SettlingTracker leg_xi_{};
+  double switch_t_ = 0, worst_settling_ = 0;
+  long legs_ = 0;
+  bool legs_settled_ = true;
 };
 
 }  // namespace aug::sim
