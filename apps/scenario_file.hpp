@@ -703,8 +703,15 @@ inline void read_stall_and_guidance(Section& top, sim::Scenario& sc, const Actua
   if (!top.has("guidance")) return;
   auto g = top.section("guidance");
   auto& p = sc.guidance;
-  const double v = g.positive("vertical_speed", 0, true);
-  p.z_dot_command = sc.reference.glide_angle < 0 ? v : -v;  // down positive: a dive sinks
+  if (sc.mission.active) {  // each leg's command is its trim's depth rate (run.hpp LegGuided)
+    if (g.has("vertical_speed"))
+      g.fail("vertical_speed",
+             "not with [mission]: each leg holds its own trim's depth rate (V sin|xi|)");
+    p.z_dot_command = sc.mission.dive_speed * std::sin(-sc.mission.dive_glide_angle);
+  } else {
+    const double v = g.positive("vertical_speed", 0, true);
+    p.z_dot_command = sc.reference.glide_angle < 0 ? v : -v;  // down positive: a dive sinks
+  }
   p.k_p = g.number("k_p", p.k_p);
   p.k_i = g.number("k_i", p.k_i);
   p.tau = g.number("tau", p.tau);
@@ -859,8 +866,6 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
     initial_keys.fail("depth", "must be above the sea floor (envelope.sea_floor)");
   if (mission) {
     detail::read_mission(top.section("mission"), sc, act);
-    if (top.has("guidance"))
-      top.fail("guidance", "not available with [mission] (the legs fly their trims)");
   }
   detail::read_energy(top.section("energy"), sc.energy);
   initial_keys.done();

@@ -29,7 +29,8 @@ for f in data/scenarios/*.toml; do
   n=$(basename "$f" .toml)
   grep -q "^\[mission\]" "$f" || single+=(--scenario "$n")
 done
-"$sim" --scenario sawtooth --scenario sawtooth_shear --thin 100 --out "$tmp/mission" >/dev/null || true
+"$sim" --scenario sawtooth --scenario sawtooth_shear --scenario sawtooth_density --thin 100 \
+  --out "$tmp/mission" >/dev/null || true
 for i in rk4 cvode; do
   "$sim" "${single[@]}" --integrator "$i" --out "$tmp/cascade-$i" >/dev/null || true
   "$sim" "${paper[@]}" --pitch-reference step --integrator "$i" --out "$tmp/paper-$i" \
@@ -96,6 +97,21 @@ if ("sawtooth", "vgstw") in tot and ("sawtooth_shear", "vgstw") in tot:
     a, b = tot[("sawtooth", "vgstw")], tot[("sawtooth_shear", "vgstw")]
     print(f"- The sheared current (VGSTW): {b[1]:.0f} m over ground instead of {a[1]:.0f} m "
           f"({100 * (b[1] / a[1] - 1):+.1f} %), energy per km over ground {100 * (b[0] / a[0] - 1):+.1f} %.")
+# The whole mission as metrics.csv gives it (docs/metrics.md "Missions in metrics.csv").
+metrics = list(csv.DictReader(open(sys.argv[2])))
+def g(r, c, scale=1.0, fmt="{:.2f}"):
+    x = float(r[c])
+    return "-" if math.isnan(x) else fmt.format(x * scale)
+print()
+print("metrics.csv, the whole mission: the worst leg after its 60 s transient, the worst inflection, "
+      "and each leg's depth rate against its command (the guidance's in sawtooth_density, else the leg trim's).")
+print()
+print("| scenario | ctrl | yos complete | worst leg abs(xi error) max / mean over legs [deg] | worst leg's xi settling [s] | worst overshoot [m] | depth-rate error, mean [cm/s] | energy per km [kJ/km] |")
+print("|---|---|---|---|---|---|---|---|")
+for r in metrics:
+    print(f"| {r['scenario']} | {r['controller']} | {g(r, 'yos_complete', fmt='{:.0f}')} | "
+          f"{g(r, 'leg_xi_error_max')} / {g(r, 'leg_xi_error_mean', fmt='{:.3f}')} | {g(r, 'leg_xi_settling_max', fmt='{:.1f}')} | "
+          f"{g(r, 'overshoot_max')} | {g(r, 'leg_depth_rate_error', 100, '{:.2f}')} | {g(r, 'energy_per_km', 1e-3)} |")
 PY
 }
 comparison() {  # the paper's claims next to the measured numbers, one sentence per row
@@ -187,11 +203,13 @@ PY
   echo
   table "$tmp/paper-continued/metrics.csv"
   echo
-  echo "## Missions: the sawtooth, in still water and in a sheared current"
+  echo "## Missions: the sawtooth, in still water, in a sheared current and through a thermocline"
   echo
   echo "\`sawtooth\`: 5 yos between 5 m and 50 m at +-25 deg and 0.3 m/s through the water, then a"
   echo "climb to 1 m (docs/scenarios.md \"Missions\"); \`sawtooth_shear\`: the same in a current of"
-  echo "+0.2 m/s (with the heading) at the surface to -0.1 m/s at 50 m. Cascade, RK4, Ts = 1 ms,"
+  echo "+0.2 m/s (with the heading) at the surface to -0.1 m/s at 50 m; \`sawtooth_density\`: the same"
+  echo "through a 1.5 kg/m^3 thermocline at 25 m with vertical-speed guidance on each leg (docs/scenarios.md"
+  echo "\"Guidance on a mission\"; without it the first dive stalls at 32 m). Cascade, RK4, Ts = 1 ms,"
   echo "energy with the \`[energy]\` defaults (pump efficiency 0.5, valve 1 W while open, 24.4 cm^3/s, 1 cm^3 play, drive"
   echo "efficiency 0.5, hotel 0.5 W; docs/model.md \"Energy\"). Totals over the yos of yos.csv"
   echo "(docs/metrics.md \"Per yo\"); energy per km over ground."

@@ -249,3 +249,63 @@ TEST_CASE("the sheared-current sawtooth: drift over ground, glide through the wa
     CHECK(b.yos[i].xi_error_climb_max < 1.0);
   }
 }
+
+namespace {
+fs::path density_with_guidance_line(const std::string& line) {
+  std::ifstream in(kScenarios / "sawtooth_density.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t g = text.find("\n[guidance]");
+  text.insert(text.find('\n', g + 1) + 1, line + "\n");
+  const fs::path p =
+      fs::temp_directory_path() / (std::to_string(::getpid()) + "_aug_test_mission_guided.toml");
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("guidance on a mission: each leg's depth rate held through a thermocline",
+          "[apps][mission][guidance]") {
+  auto sc = read_scenario_file(kScenarios / "sawtooth_density.toml");
+  REQUIRE(sc.guided);
+  for (const char* name : {"stw", "vgstw"}) {
+    double leg = -1, t_leg = 0, worst = 0, command[2] = {0, 0};
+    const auto out = aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+      if (r.leg != leg) {
+        leg = r.leg;
+        t_leg = r.t;
+      }
+      if (r.leg < 2) command[int(r.leg)] = r.z_dot_ref;
+      if (r.t - t_leg >= sc.mission.transient)
+        worst = std::max(worst, std::abs(r.z_dot - r.z_dot_ref));
+    });
+    INFO(name << " " << out.result.reason);
+    REQUIRE(out.result.status == RunStatus::ok);
+    CHECK(out.mission_complete);
+    CHECK(out.yos.size() == 5);
+    // The command is each leg's trim depth rate, V sin|xi| = 0.3 sin(25 deg), down then up.
+    CHECK(command[0] == Approx(0.1268).epsilon(1e-3));
+    CHECK(command[1] == Approx(-0.1268).epsilon(1e-3));
+    // After each inflection's transient, within issue 13's 1 cm/s (the thermocline's buoyancy
+    // ramp, 0.6 g/s at the dive's depth rate, lags the PI by ~0.8 cm/s).
+    CHECK(worst < 0.01);
+    CHECK(out.metrics.leg_depth_rate_error < 0.005);
+    CHECK(out.metrics.leg_xi_error_max < 0.5);
+  }
+  // Without the guidance the first dive stalls in the denser water below 25 m (+75 g of
+  // buoyancy against 47 g of net weight) and never reaches z_dive.
+  sc.guided = false;
+  const auto stalled = aug::sim::run(sc, "stw", [](const aug::sim::TraceRow&) {});
+  CHECK_FALSE(stalled.mission_complete);
+  REQUIRE(stalled.yos.size() == 1);
+  CHECK(stalled.yos[0].complete == 0);
+  CHECK(stalled.metrics.yos_complete == 0);
+  // A vertical_speed has no place in a mission: each leg holds its own trim's depth rate.
+  const fs::path p = density_with_guidance_line("vertical_speed = 0.1");
+  try {
+    read_scenario_file(p);
+    FAIL("accepted vertical_speed with [mission]");
+  } catch (const ScenarioError& e) {
+    CHECK(std::string(e.what()).find("key 'guidance.vertical_speed'") != std::string::npos);
+  }
+  fs::remove(p);
+}

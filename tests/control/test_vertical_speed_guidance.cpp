@@ -85,3 +85,47 @@ TEST_CASE("guidance: the guided controller flies the guided ballast reference",
   CHECK(s.z_dot_command == 0.1);
   STATIC_REQUIRE(aug::control::is_guided<GuidedController<EchoLoop>>::value);
 }
+
+TEST_CASE(
+    "guidance: a mission's leg holds the correction through the inflection, then flies the "
+    "new command with the integral kept",
+    "[control][guidance]") {
+  VerticalSpeedGuidanceParams<double> p;
+  p.z_dot_command = 0.1;
+  p.k_p = 1.0;
+  p.k_i = 0.05;
+  VerticalSpeedGuidance<double> g(p);
+  for (int k = 0; k < 10000; ++k)  // 10 s of a dive 2 cm/s too slow: the integral grows
+    (void)g.update(1.0, 0.08, 0.001);
+  const double integral = g.integral();
+  REQUIRE(integral > 0.009);  // ~ k_i 0.02 m/s 10 s
+  // The inflection: the depth rate swings through 0 to the climb's; held, the output is the
+  // new trim plus the integral, however large the error, and the integral does not move.
+  g.set_command(-0.1);
+  for (int k = 0; k < 5000; ++k) {
+    const double out = g.hold(0.9, 0.1 - 4e-5 * k, 0.001);
+    CHECK(out == Approx(0.9 + integral).epsilon(1e-12));
+  }
+  CHECK(g.integral() == integral);
+  CHECK(g.command() == -0.1);
+  // Released at the climb's command: the error is 0, the output is still trim + integral (the
+  // filter followed the depth rate during the hold).
+  for (int k = 0; k < 30000; ++k)
+    (void)g.hold(0.9, -0.1, 0.001);
+  CHECK(g.update(0.9, -0.1, 0.001) == Approx(0.9 + integral).margin(1e-3));
+  // Without the hold the same swing winds the integral up (what the hold prevents).
+  VerticalSpeedGuidance<double> free(p);
+  free.set_command(-0.1);
+  for (int k = 0; k < 5000; ++k)
+    (void)free.update(0.9, 0.1 - 4e-5 * k, 0.001);
+  CHECK(free.integral() < -0.02);
+  // The guided controller: set_leg's command reaches the sample, and the hold.
+  GuidedController<EchoLoop> guided(EchoLoop{}, p);
+  guided.set_leg(-0.127, true);
+  aug::GliderState<double> x = aug::GliderState<double>::Zero();
+  aug::control::GliderReference<double> ref;
+  ref.buoyancy.m_b_d = 0.95;
+  const auto s = guided.update(x, ref, 0.001, {});
+  CHECK(s.z_dot_command == -0.127);
+  CHECK(s.m_b_d_used == 0.95);  // held: trim + integral 0, though the error is 0.127 m/s
+}

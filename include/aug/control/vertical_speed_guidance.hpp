@@ -90,6 +90,29 @@ class VerticalSpeedGuidance {
     return out;
   }
 
+  /// Holds: the trim plus the integral, no proportional term, the integral frozen; the filter
+  /// goes on following z_dot. A mission's inflection: the depth rate reverses by the buoyancy
+  /// loop's step to the new trim, which the guidance must not read as an error to integrate.
+  Scalar hold(Scalar m_b_trim, Scalar z_dot, Scalar dt) noexcept {
+    using std::isfinite;
+    if (isfinite(z_dot) && isfinite(dt) && dt > Scalar(0)) {
+      if (!started_) {
+        filtered_ = z_dot;
+        started_ = true;
+      } else {
+        filtered_ += dt / (p_.tau + dt) * (z_dot - filtered_);
+      }
+    }
+    if (!isfinite(m_b_trim)) return bounded(m_b_trim + last_);
+    const Scalar out = bounded(m_b_trim, m_b_trim + integral_);
+    last_ = out - m_b_trim;
+    return out;
+  }
+
+  /// A new command (a mission's next leg). The integral is kept: it is the buoyancy the water
+  /// has added or taken, the same ballast correction for a dive as for a climb.
+  void set_command(Scalar z_dot_command) noexcept { p_.z_dot_command = z_dot_command; }
+
   Scalar command() const noexcept { return p_.z_dot_command; }
   Scalar filtered() const noexcept { return filtered_; }
   Scalar integral() const noexcept { return integral_; }
@@ -135,8 +158,9 @@ class GuidedController {
   [[nodiscard]] Sample update(const State& y, const GliderReference<Scalar>& ref, Scalar dt,
                               const KnownDisturbance<Scalar>& d = {}) noexcept {
     GliderReference<Scalar> r = ref;
-    r.buoyancy.m_b_d =
-        guidance_.update(ref.buoyancy.m_b_d, VerticalSpeedGuidance<Scalar>::depth_rate(y), dt);
+    const Scalar z_dot = VerticalSpeedGuidance<Scalar>::depth_rate(y);
+    r.buoyancy.m_b_d = hold_ ? guidance_.hold(ref.buoyancy.m_b_d, z_dot, dt)
+                             : guidance_.update(ref.buoyancy.m_b_d, z_dot, dt);
     r.buoyancy.m_b_d_dot = Scalar(0);
     Sample out;
     static_cast<InnerSample&>(out) = loop_.update(y, r, dt, d);
@@ -145,12 +169,19 @@ class GuidedController {
     return out;
   }
 
+  /// A mission's leg: its depth-rate command, and whether the guidance holds (its inflection).
+  void set_leg(Scalar z_dot_command, bool hold) noexcept {
+    guidance_.set_command(z_dot_command);
+    hold_ = hold;
+  }
+
   const Loop& loop() const noexcept { return loop_; }
   const VerticalSpeedGuidance<Scalar>& guidance() const noexcept { return guidance_; }
 
  private:
   Loop loop_;
   VerticalSpeedGuidance<Scalar> guidance_;
+  bool hold_ = false;
 };
 
 /// Whether a controller is already guided.

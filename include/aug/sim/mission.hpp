@@ -53,6 +53,7 @@ class MissionReferences {
 
   Reference operator()(double t, const GliderState<double>& x) noexcept {
     const double z = x[state::z];
+    t_ = t;
     if (!started_) {
       x0_ = x[state::x];
       started_ = true;
@@ -93,6 +94,9 @@ class MissionReferences {
   long yo() const noexcept { return yo_; }              ///< 1-based
   bool switched() const noexcept { return switched_; }  ///< at this sample
   double switch_time() const noexcept { return t_switch_; }
+  /// Within `transient` of an inflection (not at the start, which is in its dive's trim): the
+  /// guidance holds its correction while the buoyancy loop steps to the new leg's trim.
+  bool in_inflection() const noexcept { return ever_switched_ && t_ - t_switch_ < m_.transient; }
   double theta_target() const noexcept {
     return leg_ == Leg::dive ? trims_.dive_theta : trims_.climb_theta;
   }
@@ -108,7 +112,7 @@ class MissionReferences {
  private:
   void switch_to(Leg leg, double t) noexcept {
     leg_ = leg;
-    switched_ = true;
+    switched_ = ever_switched_ = true;
     t_switch_ = t;
   }
 
@@ -120,7 +124,8 @@ class MissionReferences {
   Leg leg_ = Leg::dive;
   long yo_ = 1;
   bool finished_ = false, complete_ = false, switched_ = false, started_ = false;
-  double t_switch_ = 0, x0_ = 0;
+  bool ever_switched_ = false;
+  double t_switch_ = 0, x0_ = 0, t_ = 0;
 };
 
 }  // namespace aug::sim

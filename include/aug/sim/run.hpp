@@ -70,20 +70,35 @@ const Spec& find_spec(const std::vector<Spec>& specs, const std::string& name) {
   throw std::invalid_argument("no controller '" + name + "'");
 }
 
+/// A guided controller on a mission: each leg's depth-rate command is its trim's (the model's),
+/// and the guidance holds its correction through each inflection (docs/cascade.md "Guidance").
+template <class Guided>
+class LegGuided {
+ public:
+  using Sample = typename Guided::Sample;
+  LegGuided(const Guided& guided, const MissionReferences& legs, double z_dot_dive,
+            double z_dot_climb) noexcept
+      : guided_(guided), legs_(legs), z_dot_dive_(z_dot_dive), z_dot_climb_(z_dot_climb) {}
+  Sample update(const GliderState<double>& y, const control::GliderReference<double>& ref,
+                double dt, const control::KnownDisturbance<double>& d) noexcept {
+    guided_.set_leg(legs_.leg() == Leg::dive ? z_dot_dive_ : z_dot_climb_, legs_.in_inflection());
+    return guided_.update(y, ref, dt, d);
+  }
+
+ private:
+  Guided guided_;
+  const MissionReferences& legs_;
+  double z_dot_dive_, z_dot_climb_;
+};
+template <class T>
+struct is_leg_guided : std::false_type {};
+template <class G>
+struct is_leg_guided<LegGuided<G>> : std::true_type {};
+
 template <class Loop, class Refs, class Record>
 RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const Manoeuvre& m,
                Refs& refs, Record& record) {
-  if constexpr (!control::is_guided<Loop>::value) {
-    if (sc.guided) {  // [guidance]: the outermost loop, on what the sensors give
-      control::GuidedController<Loop> guided(loop, sc.guidance);
-      return fly(sc, guided, o, m, refs, record);
-    }
-  }
-  const double t_end = std::floor(o.duration / o.sample_time + 1e-9) * o.sample_time;
-  MetricsAccumulator metrics = MetricsAccumulator::for_run(o.sample_time, t_end);
-  metrics.set_stall({sc.reference.speed, sc.stall_speed_fraction, sc.stall_time});
-  metrics.set_glide({sc.reference.glide_angle, sc.reference.speed});
-  const double theta_target = m.ref.pitch.theta_d;
+  constexpr bool mission = std::is_same_v<std::decay_t<Refs>, MissionReferences>;
   // Without guidance the depth-rate reference is the reference trim's steady depth rate.
   const auto trim_z_dot = [&](const GlideSpec& g) {
     const auto trim = compute_trim(sc.model, g.glide_angle, g.speed);
@@ -92,12 +107,27 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
                 : 0.0;
   };
   const double z_dot_trim = trim_z_dot(sc.reference);
-  constexpr bool mission = std::is_same_v<std::decay_t<Refs>, MissionReferences>;
   double z_dot_leg[2] = {z_dot_trim, z_dot_trim};
   if constexpr (mission) {
     z_dot_leg[0] = trim_z_dot({sc.mission.dive_glide_angle, sc.mission.dive_speed});
     z_dot_leg[1] = trim_z_dot({sc.mission.climb_glide_angle, sc.mission.climb_speed});
   }
+  if constexpr (!control::is_guided<Loop>::value && !is_leg_guided<Loop>::value) {
+    if (sc.guided) {  // [guidance]: the outermost loop, on what the sensors give
+      control::GuidedController<Loop> guided(loop, sc.guidance);
+      if constexpr (mission) {
+        LegGuided<control::GuidedController<Loop>> legs(guided, refs, z_dot_leg[0], z_dot_leg[1]);
+        return fly(sc, legs, o, m, refs, record);
+      } else {
+        return fly(sc, guided, o, m, refs, record);
+      }
+    }
+  }
+  const double t_end = std::floor(o.duration / o.sample_time + 1e-9) * o.sample_time;
+  MetricsAccumulator metrics = MetricsAccumulator::for_run(o.sample_time, t_end);
+  metrics.set_stall({sc.reference.speed, sc.stall_speed_fraction, sc.stall_time});
+  metrics.set_glide({sc.reference.glide_angle, sc.reference.speed});
+  const double theta_target = m.ref.pitch.theta_d;
   EnergyAccumulator energy(sc.energy, sc.plant.m_p, sc.plant.g, sc.loop.ocean.rho_ref * 1e-6);
   std::optional<YoLog> yos;
   if constexpr (mission) yos.emplace(sc.mission);
