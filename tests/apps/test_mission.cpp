@@ -170,6 +170,13 @@ TEST_CASE("bad [mission] input is refused naming the key", "[apps][mission]") {
   check_refused("bogus", "bogus = 1", "key 'mission.bogus'");
 }
 
+TEST_CASE("bad [energy] input is refused naming the key", "[apps][mission][energy]") {
+  check_refused("deadband", "deadband = -1.0", "key 'energy.deadband'");
+  check_refused("valve_rate", "valve_rate = 0.0", "key 'energy.valve_rate'");
+  check_refused("pump_efficiency", "pump_efficiency = 1.5", "key 'energy.pump_efficiency'");
+  check_refused("hotel_power", "hotel_power = -0.5", "key 'energy.hotel_power'");
+}
+
 namespace {
 /// The sawtooth with `ocean` inserted before [envelope] (an [ocean] section of the test's).
 fs::path sawtooth_with_ocean(const std::string& ocean) {
