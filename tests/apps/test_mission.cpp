@@ -3,6 +3,7 @@
 // is refused naming the key.
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -93,6 +94,34 @@ void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
   CHECK(z_max == Approx(50 + out.yos[2].overshoot_bottom).margin(0.05));
   CHECK(z_min <= 1.0);  // the surfacing ends at surface_depth
   CHECK(z_min > 0.9);
+  // metrics.csv describes the whole mission: the worst leg, the sums over the yos (the last yo
+  // alone, which climbs on to the surface, is a fifth of the distance).
+  const aug::sim::Metrics& m = out.metrics;
+  double xi_max = 0, overshoot = 0, distance = 0, energy = 0;
+  for (const auto& y : out.yos) {
+    xi_max = std::max({xi_max, y.xi_error_dive_max, y.xi_error_climb_max});
+    overshoot = std::max(overshoot, y.overshoot_bottom);
+    if (std::isfinite(y.overshoot_top)) overshoot = std::max(overshoot, y.overshoot_top);
+    distance += y.distance_ground;
+    energy += y.E_total;
+  }
+  CHECK(m.yos_complete == 5);
+  CHECK(m.leg_xi_error_max == Approx(xi_max));
+  CHECK(m.leg_xi_error_max < 0.5);
+  CHECK(m.overshoot_max == Approx(overshoot));
+  CHECK(m.distance_ground == Approx(distance));
+  CHECK(m.distance_ground > 4 * out.yos.back().distance_ground);
+  CHECK(m.E_total == Approx(energy));
+  CHECK(m.energy_per_km == Approx(energy / (distance / 1000)));
+  CHECK(m.leg_xi_settling_max < 60);  // every leg settles within the 60 s transient
+  CHECK(std::isnan(m.theta_sse));     // the single-manoeuvre metrics do not apply
+  CHECK(std::isnan(m.theta_settling_time));
+  // The pump's bill is the hydraulic work of the swaps (0.095 kg pumped out at 50 m: 93 J at
+  // eta 0.5), not the ideal actuators' chattering (the first meter: ~465 J a yo, mostly valve).
+  for (std::size_t i = 1; i + 1 < out.yos.size(); ++i) {
+    CHECK(out.yos[i].E_pump > 85);
+    CHECK(out.yos[i].E_pump < 110);
+  }
 }
 }  // namespace
 
@@ -139,6 +168,13 @@ TEST_CASE("bad [mission] input is refused naming the key", "[apps][mission]") {
   check_refused("z_climb", "z_climb = 0.5", "deeper than surface_depth");
   check_refused("depth", "depth = 60.0", "key 'mission.z_dive'");  // starts below the band
   check_refused("bogus", "bogus = 1", "key 'mission.bogus'");
+}
+
+TEST_CASE("bad [energy] input is refused naming the key", "[apps][mission][energy]") {
+  check_refused("deadband", "deadband = -1.0", "key 'energy.deadband'");
+  check_refused("valve_rate", "valve_rate = 0.0", "key 'energy.valve_rate'");
+  check_refused("pump_efficiency", "pump_efficiency = 1.5", "key 'energy.pump_efficiency'");
+  check_refused("hotel_power", "hotel_power = -0.5", "key 'energy.hotel_power'");
 }
 
 namespace {
@@ -219,4 +255,64 @@ TEST_CASE("the sheared-current sawtooth: drift over ground, glide through the wa
     CHECK(b.yos[i].xi_error_dive_max < 1.0);
     CHECK(b.yos[i].xi_error_climb_max < 1.0);
   }
+}
+
+namespace {
+fs::path density_with_guidance_line(const std::string& line) {
+  std::ifstream in(kScenarios / "sawtooth_density.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t g = text.find("\n[guidance]");
+  text.insert(text.find('\n', g + 1) + 1, line + "\n");
+  const fs::path p =
+      fs::temp_directory_path() / (std::to_string(::getpid()) + "_aug_test_mission_guided.toml");
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("guidance on a mission: each leg's depth rate held through a thermocline",
+          "[apps][mission][guidance]") {
+  auto sc = read_scenario_file(kScenarios / "sawtooth_density.toml");
+  REQUIRE(sc.guided);
+  for (const char* name : {"stw", "vgstw"}) {
+    double leg = -1, t_leg = 0, worst = 0, command[2] = {0, 0};
+    const auto out = aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+      if (r.leg != leg) {
+        leg = r.leg;
+        t_leg = r.t;
+      }
+      if (r.leg < 2) command[int(r.leg)] = r.z_dot_ref;
+      if (r.t - t_leg >= sc.mission.transient)
+        worst = std::max(worst, std::abs(r.z_dot - r.z_dot_ref));
+    });
+    INFO(name << " " << out.result.reason);
+    REQUIRE(out.result.status == RunStatus::ok);
+    CHECK(out.mission_complete);
+    CHECK(out.yos.size() == 5);
+    // The command is each leg's trim depth rate, V sin|xi| = 0.3 sin(25 deg), down then up.
+    CHECK(command[0] == Approx(0.1268).epsilon(1e-3));
+    CHECK(command[1] == Approx(-0.1268).epsilon(1e-3));
+    // After each inflection's transient, within issue 13's 1 cm/s (the thermocline's buoyancy
+    // ramp, 0.6 g/s at the dive's depth rate, lags the PI by ~0.8 cm/s).
+    CHECK(worst < 0.01);
+    CHECK(out.metrics.leg_depth_rate_error < 0.005);
+    CHECK(out.metrics.leg_xi_error_max < 0.5);
+  }
+  // Without the guidance the first dive stalls in the denser water below 25 m (+75 g of
+  // buoyancy against 47 g of net weight) and never reaches z_dive.
+  sc.guided = false;
+  const auto stalled = aug::sim::run(sc, "stw", [](const aug::sim::TraceRow&) {});
+  CHECK_FALSE(stalled.mission_complete);
+  REQUIRE(stalled.yos.size() == 1);
+  CHECK(stalled.yos[0].complete == 0);
+  CHECK(stalled.metrics.yos_complete == 0);
+  // A vertical_speed has no place in a mission: each leg holds its own trim's depth rate.
+  const fs::path p = density_with_guidance_line("vertical_speed = 0.1");
+  try {
+    read_scenario_file(p);
+    FAIL("accepted vertical_speed with [mission]");
+  } catch (const ScenarioError& e) {
+    CHECK(std::string(e.what()).find("key 'guidance.vertical_speed'") != std::string::npos);
+  }
+  fs::remove(p);
 }
