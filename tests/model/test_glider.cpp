@@ -98,6 +98,38 @@ TEST_CASE("derivative: kinematics and actuator integrators", "[model]") {
   CHECK(GliderModel<double>::speed(x) == Approx(std::sqrt(v1 * v1 + v3 * v3)));
 }
 
+TEST_CASE("flow(): one state's trigonometry, shared by the forces and the kinematics", "[model]") {
+  // derivative() and body_forces() evaluate sin/cos(theta), atan2 and the speed once (flow());
+  // the precomputed overloads must be the same functions, bit for bit, in still and moving water.
+  const GliderModel<double> m;
+  aug::test::RandomStates rnd;
+  for (int k = 0; k < 200; ++k) {
+    const GliderState<double> x = rnd.state();
+    aug::WaterVelocity<double> w;
+    if (k % 2) w = {rnd.uniform(-0.3, 0.3), rnd.uniform(-0.05, 0.05), 0.01, -0.02};
+    const auto fl = GliderModel<double>::flow(x, w);
+    const double th = x[st::theta], u1 = x[st::v1] - w.u1, u3 = x[st::v3] - w.u3;
+    CHECK(fl.st == std::sin(th));
+    CHECK(fl.ct == std::cos(th));
+    CHECK(fl.alpha == std::atan2(u3, u1));
+    CHECK(fl.V == Approx(std::hypot(u1, u3)).epsilon(1e-15));
+    CHECK(fl.sa == Approx(std::sin(fl.alpha)).epsilon(1e-14));
+    CHECK(fl.ca == Approx(std::cos(fl.alpha)).epsilon(1e-14));
+    const auto f = m.body_forces(x, w), g = m.body_forces(x, w, fl);
+    CHECK((f.X1 == g.X1 && f.X3 == g.X3 && f.Y == g.Y));
+    const double w1 = rnd.uniform(-2, 2);
+    const auto a = m.accelerations(x, w1, w), b = m.accelerations(x, w1, g);
+    CHECK((a.omega2_dot == b.omega2_dot && a.v1_dot == b.v1_dot && a.v3_dot == b.v3_dot));
+    const auto dx = m.derivative(0.0, x, aug::GliderInput<double>(w1, 0.0), w);
+    CHECK(dx[st::omega2] == a.omega2_dot);
+    CHECK(dx[st::x] == x[st::v1] * std::cos(th) + x[st::v3] * std::sin(th));
+    CHECK(dx[st::z] == -x[st::v1] * std::sin(th) + x[st::v3] * std::cos(th));
+  }
+  // At rest the flow angle is zero and the forces finite.
+  const auto rest = GliderModel<double>::flow(GliderState<double>::Zero());
+  CHECK((rest.V == 0 && rest.alpha == 0 && rest.sa == 0 && rest.ca == 1));
+}
+
 TEST_CASE("rotational damping opposes omega2", "[model]") {
   const GliderModel<double> m;
   auto x = aug::compute_trim(m.parameters(), -25 * kDeg, 0.3).value().state();

@@ -36,6 +36,17 @@ struct WaterVelocity {
   Scalar a3 = Scalar(0);
 };
 
+/// Pitch and flow angles of one state (GliderModel::flow): what every evaluation needs of the
+/// trigonometry, computed once.
+template <class Scalar>
+struct Flow {
+  Scalar st, ct;  ///< sin, cos of theta
+  Scalar u1, u3;  ///< velocity through the water, body axes [m/s]
+  Scalar V2, V;   ///< its square and the speed through the water [m^2/s^2, m/s]
+  Scalar alpha;   ///< angle of attack atan2(u3, u1) [rad]
+  Scalar sa, ca;  ///< sin, cos of alpha (u3 / V, u1 / V; 0 and 1 at rest)
+};
+
 /// Generalised forces of the equations of motion before the inertia coupling (docs/model.md).
 template <class Scalar>
 struct BodyForces {
@@ -75,24 +86,44 @@ class GliderModel {
   Scalar m1(const State& x) const noexcept { return p_.m_h + x[state::m_b] + p_.m_f1; }
   Scalar m3(const State& x) const noexcept { return p_.m_h + x[state::m_b] + p_.m_f3; }
 
+  /// The trigonometry of one evaluation: pitch and the flow through the water. body_forces(),
+  /// the kinematics and the trace all need it; computed once (one sincos, one atan2, one sqrt).
+  static Flow<Scalar> flow(const State& x, const WaterVelocity<Scalar>& water = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    Flow<Scalar> f;
+    f.st = sin(x[state::theta]);
+    f.ct = cos(x[state::theta]);
+    f.u1 = x[state::v1] - water.u1;
+    f.u3 = x[state::v3] - water.u3;
+    f.V2 = f.u1 * f.u1 + f.u3 * f.u3;
+    f.alpha = std::atan2(f.u3, f.u1);
+    f.V = std::sqrt(f.V2);
+    // sin/cos(alpha) straight from the velocity (alpha = atan2(u3, u1)); alpha = 0 at rest.
+    f.sa = f.V > Scalar(0) ? f.u3 / f.V : Scalar(0);
+    f.ca = f.V > Scalar(0) ? f.u1 / f.V : Scalar(1);
+    return f;
+  }
+
   /// X1, X3, Y of docs/model.md: gravity, hydrodynamics and the Coriolis-like terms.
   /// `water`: the water's velocity in body axes; lift, drag, the hydrodynamic moment and the
   /// added-mass terms act on the velocity through the water (docs/model.md, "Ocean"). Zero
   /// reproduces still water exactly.
   BodyForces<Scalar> body_forces(const State& x,
                                  const WaterVelocity<Scalar>& water = {}) const noexcept {
-    using std::cos;
-    using std::sin;
-    const Scalar theta = x[state::theta], omega2 = x[state::omega2];
+    return body_forces(x, water, flow(x, water));
+  }
+  /// The same with the state's flow() already computed (fl = flow(x, water)).
+  BodyForces<Scalar> body_forces(const State& x, const WaterVelocity<Scalar>& water,
+                                 const Flow<Scalar>& fl) const noexcept {
+    const Scalar omega2 = x[state::omega2];
     const Scalar v1 = x[state::v1], v3 = x[state::v3];
     const Scalar r_p1 = x[state::r_p1], r_p1_dot = x[state::r_p1_dot];
     const Scalar m_p = p_.m_p, r_p3 = p_.r_p3, g = p_.g;
     const Scalar mass1 = m1(x), mass3 = m3(x), m_em0 = m_em(x);
     const auto& h = p_.hydro;
 
-    const Scalar u1 = v1 - water.u1, u3 = v3 - water.u3;  // through the water
-    const Scalar V2 = u1 * u1 + u3 * u3;
-    const Scalar a = std::atan2(u3, u1);
+    const Scalar u1 = fl.u1, u3 = fl.u3, V2 = fl.V2, a = fl.alpha;  // through the water
     const Scalar L = (h.K_L0 + h.K_L * a) * V2;
     const Scalar D = (h.K_D0 + h.K_D * a * a) * V2;
     const Scalar M_DL2 =
@@ -101,11 +132,7 @@ class GliderModel {
     // Moving-mass momentum (the paper's Eq. 16 misses r_p1_dot and the r_p3 omega2 term).
     const Scalar P_p1 = m_p * (v1 + r_p1_dot + r_p3 * omega2);
     const Scalar P_p3 = m_p * (v3 - r_p1 * omega2);
-    // sin/cos(alpha) straight from the velocity (alpha = atan2(v3, v1)); alpha = 0 at rest.
-    const Scalar V = std::sqrt(V2);
-    const Scalar sa = V > Scalar(0) ? u3 / V : Scalar(0), ca = V > Scalar(0) ? u1 / V : Scalar(1);
-    const Scalar st = sin(theta), ct = cos(theta);
-
+    const Scalar sa = fl.sa, ca = fl.ca, st = fl.st, ct = fl.ct;
     BodyForces<Scalar> f;
     f.X1 = -mass3 * v3 * omega2 - P_p3 * omega2 - m_em0 * g * st + L * sa - D * ca;
     f.X3 = mass1 * v1 * omega2 + P_p1 * omega2 + m_em0 * g * ct - L * ca - D * sa;
@@ -137,7 +164,11 @@ class GliderModel {
   /// Closed-form solution of the 3x3 inertia system for a moving-mass acceleration w1.
   Accelerations<Scalar> accelerations(const State& x, Scalar w1,
                                       const WaterVelocity<Scalar>& water = {}) const noexcept {
-    const BodyForces<Scalar> f = body_forces(x, water);
+    return accelerations(x, w1, body_forces(x, water));
+  }
+  /// The same from the state's body_forces() (already evaluated, e.g. with its flow()).
+  Accelerations<Scalar> accelerations(const State& x, Scalar w1,
+                                      const BodyForces<Scalar>& f) const noexcept {
     const Scalar omega2 = x[state::omega2];
     const Scalar r1 = x[state::r_p1], r1_dot = x[state::r_p1_dot];
     const Scalar mp = p_.m_p, r3 = p_.r_p3, J2 = p_.J2;
@@ -180,10 +211,10 @@ class GliderModel {
   /// (the hydrodynamics see v - water; the kinematics x_dot, z_dot are over ground).
   State derivative(Scalar /*t*/, const State& x, const Input& u,
                    const WaterVelocity<Scalar>& water = {}) const noexcept {
-    using std::cos;
-    using std::sin;
-    const Accelerations<Scalar> acc = accelerations(x, u[input::w1], water);
-    const Scalar theta = x[state::theta], v1 = x[state::v1], v3 = x[state::v3];
+    // One flow() per evaluation: the forces and the kinematics share sin/cos(theta).
+    const Flow<Scalar> fl = flow(x, water);
+    const Accelerations<Scalar> acc = accelerations(x, u[input::w1], body_forces(x, water, fl));
+    const Scalar v1 = x[state::v1], v3 = x[state::v3];
     State dx;
     dx[state::theta] = x[state::omega2];
     dx[state::omega2] = acc.omega2_dot;
@@ -192,8 +223,8 @@ class GliderModel {
     dx[state::r_p1] = x[state::r_p1_dot];
     dx[state::r_p1_dot] = u[input::w1];
     dx[state::m_b] = u[input::u_b];
-    dx[state::x] = v1 * cos(theta) + v3 * sin(theta);
-    dx[state::z] = -v1 * sin(theta) + v3 * cos(theta);
+    dx[state::x] = v1 * fl.ct + v3 * fl.st;
+    dx[state::z] = -v1 * fl.st + v3 * fl.ct;
     return dx;
   }
 

@@ -30,8 +30,9 @@ template <class Scalar>
 PitchSensitivity<Scalar> pitch_sensitivity(const GliderModel<Scalar>& model,
                                            const GliderState<Scalar>& x) noexcept {
   const auto& p = model.parameters();
-  const BodyForces<Scalar> f = model.body_forces(x);
-  const Scalar theta = x[state::theta], omega2 = x[state::omega2];
+  const Flow<Scalar> fl = model.flow(x);  // cos(theta) below is the forces' own
+  const BodyForces<Scalar> f = model.body_forces(x, {}, fl);
+  const Scalar omega2 = x[state::omega2];
   const Scalar r1 = x[state::r_p1], r1_dot = x[state::r_p1_dot];
   const Scalar mp = p.m_p, r3 = p.r_p3;
   const Scalar mass1 = model.m1(x), mass3 = model.m3(x);
@@ -47,7 +48,7 @@ PitchSensitivity<Scalar> pitch_sensitivity(const GliderModel<Scalar>& model,
   const Scalar P_p1 = mp * (x[state::v1] + r1_dot + r3 * omega2);
   const Scalar w2 = omega2 * omega2;
   const Scalar dX1 = mp * w2;
-  const Scalar dY = -P_p1 * omega2 + mp * r3 * w2 - mp * p.g * std::cos(theta);
+  const Scalar dY = -P_p1 * omega2 + mp * r3 * w2 - mp * p.g * fl.ct;
   const Scalar dN = M1 * M3 * dY - mp * mass3 * M1 * c - mp * M3 * r3 * dX1 + mp * M1 * f.X3;
   const Scalar da = Scalar(2) * mp * mass3 * M1 * r1;
   const Scalar g1 = mp * mass1 * M3 * r3 / a;

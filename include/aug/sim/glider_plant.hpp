@@ -194,11 +194,12 @@ class GliderPlant {
     else
       r.x_seen = seen_valid_ ? seen_ : x;
     const GliderModel<double> model = model_at(t, x);
-    const State xw = through_water(t, x);  // alpha, xi, V: through the water
+    // alpha, xi, V through the water, and sin/cos(theta) for z_dot: one flow() evaluation.
+    const Flow<double> fl = GliderModel<double>::flow(x, water(t, x));
     r.m_em = model.m_em(x);
-    r.alpha = GliderModel<double>::alpha(xw);
-    r.xi = xw[state::theta] - r.alpha;  // GliderModel::xi without a second atan2
-    r.V = GliderModel<double>::speed(xw);
+    r.alpha = fl.alpha;
+    r.xi = x[state::theta] - fl.alpha;  // GliderModel::xi without a second atan2
+    r.V = fl.V;
     r.theta_ref = ref.pitch.theta_d;
     r.theta_target = ref.pitch.theta_d;  // a shaped run's recorder sets the trim's pitch
     State xr = x;
@@ -215,7 +216,7 @@ class GliderPlant {
       r.w_water = wm.w;
       r.u_water = wm.u;
     }
-    r.z_dot = -x[state::v1] * std::sin(x[state::theta]) + x[state::v3] * std::cos(x[state::theta]);
+    r.z_dot = -x[state::v1] * fl.st + x[state::v3] * fl.ct;
     // Servo actuators: what the drives applied (the controller's w1 is not flown).
     r.w1 = world_->actuators.servo() ? applied_[input::w1] : cs.u[input::w1];
     r.u_b = world_->actuators.servo() ? applied_[input::u_b] : cs.u[input::u_b];
