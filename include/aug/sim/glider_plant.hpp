@@ -106,14 +106,22 @@ class GliderPlant {
   using Row = TraceRow;
 
   /// The world's events must pass world.validate(p) (the plant they make is not checked here).
+  /// Whether the ocean is active or moving and whether a disturbance acts are read here, once
+  /// (per-sample switches); change the world's ocean or disturbance before building a plant.
   GliderPlant(const GliderParameters<double>& p, const GliderWorld& world)
-      : model_(p), initial_(p), world_(&world), sensors_(world.sensors) {}
+      : model_(p),
+        initial_(p),
+        world_(&world),
+        sensors_(world.sensors),
+        ocean_active_(world.ocean.active()),
+        ocean_moving_(world.ocean.moving()),
+        disturbed_(world.disturbance.a1 != 0.0 || world.disturbance.a2 != 0.0) {}
 
   /// The sensors' reading of x at this sample (call once per sample, in time order).
   /// v1, v3 are read through the water (a glider's speed comes from its flight model or a
   /// speed log, never over ground).
   State measure(double t, const State& x) {
-    seen_ = sensors_.measure(world_->ocean.moving() ? through_water(t, x) : x);
+    seen_ = sensors_.measure(ocean_moving_ ? through_water(t, x) : x);
     seen_valid_ = true;
     return seen_;
   }
@@ -145,14 +153,14 @@ class GliderPlant {
   }
 
   State derivative(double t, const State& x, const Input& u) const noexcept {
-    const Input ud = u + world_->disturbance.input(t, x);
-    if (!world_->ocean.active()) return model_.derivative(t, x, ud);
+    const Input ud = disturbed_ ? Input(u + world_->disturbance.input(t, x)) : u;
+    if (!ocean_active_) return model_.derivative(t, x, ud);
     return model_at(t, x).derivative(t, x, ud, water(t, x));
   }
 
   /// The plant's model with the displaced-fluid mass of the ocean at (t, z) (Ocean::m_df).
   GliderModel<double> model_at(double t, const State& x) const noexcept {
-    if (!world_->ocean.active()) return model_;
+    if (!ocean_active_) return model_;
     GliderParameters<double> p = model_.parameters();
     p.m_df = world_->ocean.m_df(p.m_df, t, x[state::z], p.g);
     return GliderModel<double>(p);
@@ -160,7 +168,7 @@ class GliderPlant {
   /// The water's velocity at (t, z) in the hull's body axes.
   WaterVelocity<double> water(double t, const State& x) const noexcept {
     const Ocean& o = world_->ocean;
-    if (!o.moving()) return {};
+    if (!ocean_moving_) return {};
     return Ocean::in_body(o.motion(t, x[state::x], x[state::z]), x[state::theta]);
   }
   /// x with (v1, v3) through the water: what the hydrodynamics and the envelope see.
@@ -180,7 +188,7 @@ class GliderPlant {
   }
   /// Inside the envelope, with the velocity through the water (of the last apply_events time).
   EnvelopeCheck check(const State& x) const noexcept {
-    return check_envelope(world_->envelope, through_water(t_, x));
+    return check_envelope(world_->envelope, ocean_moving_ ? through_water(t_, x) : x);
   }
 
   template <class Sample>
@@ -209,9 +217,9 @@ class GliderPlant {
       r.z_dot_ref = cs.z_dot_command;
     }
     r.m_em_ref = model.m_em(xr);
-    r.rho = world_->ocean.active() ? world_->ocean.rho(t, x[state::z]) : world_->ocean.rho_ref;
+    r.rho = ocean_active_ ? world_->ocean.rho(t, x[state::z]) : world_->ocean.rho_ref;
     r.m_df = model.parameters().m_df;
-    if (world_->ocean.moving()) {
+    if (ocean_moving_) {
       const WaterMotion wm = world_->ocean.motion(t, x[state::x], x[state::z]);
       r.w_water = wm.w;
       r.u_water = wm.u;
@@ -242,6 +250,10 @@ class GliderPlant {
   Input applied_ = Input::Zero();
   std::size_t next_event_ = 0;
   double t_ = 0;
+  // The world's per-sample switches, read once (the world is fixed for the plant's life).
+  bool ocean_active_ = false;
+  bool ocean_moving_ = false;
+  bool disturbed_ = false;
 };
 
 /// The glider closed loop from plant parameters and options (builds the GliderPlant).
