@@ -109,11 +109,9 @@ TEST_CASE("flow(): one state's trigonometry, shared by the forces and the kinema
     if (k % 2) w = {rnd.uniform(-0.3, 0.3), rnd.uniform(-0.05, 0.05), 0.01, -0.02};
     const auto fl = GliderModel<double>::flow(x, w);
     const double th = x[st::theta], u1 = x[st::v1] - w.u1, u3 = x[st::v3] - w.u3;
-    double s = 0, c = 0;
-    aug::detail::sincos(th, s, c);  // aug/model/trig.hpp (tests/model/test_trig.cpp: <= 2 ulp)
-    CHECK((fl.st == s && fl.ct == c));
-    CHECK(fl.alpha == aug::detail::atan2(u3, u1));
-    CHECK(fl.alpha == Approx(std::atan2(u3, u1)).epsilon(1e-15));
+    CHECK(fl.st == std::sin(th));
+    CHECK(fl.ct == std::cos(th));
+    CHECK(fl.alpha == std::atan2(u3, u1));
     CHECK(fl.V == Approx(std::hypot(u1, u3)).epsilon(1e-15));
     CHECK(fl.sa == Approx(std::sin(fl.alpha)).epsilon(1e-14));
     CHECK(fl.ca == Approx(std::cos(fl.alpha)).epsilon(1e-14));
@@ -124,8 +122,8 @@ TEST_CASE("flow(): one state's trigonometry, shared by the forces and the kinema
     CHECK((a.omega2_dot == b.omega2_dot && a.v1_dot == b.v1_dot && a.v3_dot == b.v3_dot));
     const auto dx = m.derivative(0.0, x, aug::GliderInput<double>(w1, 0.0), w);
     CHECK(dx[st::omega2] == a.omega2_dot);
-    CHECK(dx[st::x] == x[st::v1] * c + x[st::v3] * s);
-    CHECK(dx[st::z] == -x[st::v1] * s + x[st::v3] * c);
+    CHECK(dx[st::x] == x[st::v1] * std::cos(th) + x[st::v3] * std::sin(th));
+    CHECK(dx[st::z] == -x[st::v1] * std::sin(th) + x[st::v3] * std::cos(th));
   }
   // At rest the flow angle is zero and the forces finite.
   const auto rest = GliderModel<double>::flow(GliderState<double>::Zero());

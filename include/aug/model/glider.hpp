@@ -6,7 +6,6 @@
 
 #include "aug/model/parameters.hpp"
 #include "aug/model/state.hpp"
-#include "aug/model/trig.hpp"
 
 namespace aug {
 
@@ -80,7 +79,7 @@ class GliderModel {
   // --- derived outputs ---------------------------------------------------------------------------
   /// Net buoyancy, heavy positive: m_em = m_h + m_p + m_b - m_df [kg].
   Scalar m_em(const State& x) const noexcept { return p_.m_h + p_.m_p + x[state::m_b] - p_.m_df; }
-  static Scalar alpha(const State& x) noexcept { return detail::atan2(x[state::v3], x[state::v1]); }
+  static Scalar alpha(const State& x) noexcept { return std::atan2(x[state::v3], x[state::v1]); }
   static Scalar xi(const State& x) noexcept { return x[state::theta] - alpha(x); }
   static Scalar speed(const State& x) noexcept { return std::hypot(x[state::v1], x[state::v3]); }
   /// Hull + ballast + added mass along body x and z (without the moving mass).
@@ -90,12 +89,15 @@ class GliderModel {
   /// The trigonometry of one evaluation: pitch and the flow through the water. body_forces(),
   /// the kinematics and the trace all need it; computed once (one sincos, one atan2, one sqrt).
   static Flow<Scalar> flow(const State& x, const WaterVelocity<Scalar>& water = {}) noexcept {
+    using std::cos;
+    using std::sin;
     Flow<Scalar> f;
-    detail::sincos(x[state::theta], f.st, f.ct);  // aug/model/trig.hpp: libm-free in double
+    f.st = sin(x[state::theta]);
+    f.ct = cos(x[state::theta]);
     f.u1 = x[state::v1] - water.u1;
     f.u3 = x[state::v3] - water.u3;
     f.V2 = f.u1 * f.u1 + f.u3 * f.u3;
-    f.alpha = detail::atan2(f.u3, f.u1);
+    f.alpha = std::atan2(f.u3, f.u1);
     f.V = std::sqrt(f.V2);
     // sin/cos(alpha) straight from the velocity (alpha = atan2(u3, u1)); alpha = 0 at rest.
     f.sa = f.V > Scalar(0) ? f.u3 / f.V : Scalar(0);
