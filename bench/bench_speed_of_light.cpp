@@ -108,14 +108,19 @@ int main(int argc, char** argv) {
     t_sol.push_back(seconds([&] { theta_sol = speed_of_light(sc, nullptr, 1).theta_end; }));
   }
   const double a = median(t_sim), b = median(t_sol);
+  // The minima: on a loaded machine the least-disturbed runs (preemption only ever adds time).
+  const double a_min = *std::min_element(t_sim.begin(), t_sim.end());
+  const double b_min = *std::min_element(t_sol.begin(), t_sol.end());
   std::printf(
       "in-process 60 s nominal cascade stw (sim::run, RK4, Ts = 1 ms, %ld rows%s): "
-      "%.2f ms\n",
-      rows, ok ? "" : ", NOT ok", 1e3 * a);
+      "%.2f ms (min %.2f)\n",
+      rows, ok ? "" : ", NOT ok", 1e3 * a, 1e3 * a_min);
   std::printf(
       "speed-of-light loop (RK4 + one pitch_sensitivity per sample, theta(60 s) = "
-      "%.4f rad): %.2f ms\n",
-      theta_sol, 1e3 * b);
-  std::printf("ratio (target <= 1.3): %.2f  (medians of %d interleaved runs)\n", a / b, reps);
+      "%.4f rad): %.2f ms (min %.2f)\n",
+      theta_sol, 1e3 * b, 1e3 * b_min);
+  std::printf(
+      "ratio (target <= 1.3): %.2f  (medians of %d interleaved runs; of the minima: %.2f)\n", a / b,
+      reps, a_min / b_min);
   return ok && std::isfinite(theta_sol) ? 0 : 1;
 }
