@@ -4,6 +4,7 @@
 // and the envelope of the model's valid region. One TraceRow per control sample.
 
 #include <cstddef>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -201,7 +202,10 @@ class GliderPlant {
       r.x_seen = cs.x_used;  // an estimator's state: what the control law used
     else
       r.x_seen = seen_valid_ ? seen_ : x;
-    const GliderModel<double> model = model_at(t, x);
+    // The plant at (t, z): a copy with the ocean's displaced-fluid mass only in an active ocean.
+    std::optional<GliderModel<double>> at_depth;
+    if (ocean_active_) at_depth.emplace(model_at(t, x));
+    const GliderModel<double>& model = at_depth ? *at_depth : model_;
     // alpha, xi, V through the water, and sin/cos(theta) for z_dot: one flow() evaluation.
     const Flow<double> fl = GliderModel<double>::flow(x, water(t, x));
     r.m_em = model.m_em(x);
