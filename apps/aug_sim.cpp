@@ -17,6 +17,7 @@
 #include "aug/sim/names.hpp"
 #include "aug/sim/run.hpp"
 #include "aug/version.hpp"
+#include "aug_sim_cli.hpp"
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
 #include "run_checks.hpp"
@@ -72,15 +73,6 @@ struct RunRecord {
   bool mission = false, mission_complete = false;
   std::vector<sim::YoStats> yos;
 };
-
-/// CLI11 validator accepting exactly the names of E (aug/sim/names.hpp).
-template <class E>
-CLI::IsMember names_of() {
-  std::vector<std::string> names;
-  for (const auto& entry : sim::EnumNames<E>::list)
-    names.emplace_back(entry.second);
-  return CLI::IsMember(names);
-}
 
 std::string status_text(const sim::RunResult& r) {
   return r.status == sim::RunStatus::ok ? "ok" : r.reason;
@@ -216,78 +208,26 @@ std::vector<RunRecord> run_all(const std::vector<sim::Scenario>& scenarios, cons
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "Closed-loop simulation of the glider's sliding-mode pitch and buoyancy control.\n"
-      "Writes DIR/<scenario>_<controller>.csv (one row per control sample) and DIR/metrics.csv\n"
-      "(and DIR/yos.csv for missions: one row per yo).\n"
-      "Exit 0 when every run completes, 1 when a run fails or leaves the envelope, 2 on usage\n"
-      "errors (bad option, unknown scenario, malformed scenario file, unwritable DIR)."};
-  std::vector<std::string> scenarios;
-  std::string controller = "all", mode, integrator, structure, out_dir = "out";
-  std::optional<double> sample_time, outer_sample_time, duration;
-  std::optional<int> thin;  // absent: each file's `thin` (1 unless the file says)
-  bool list = false, continue_past = false;
-  app.add_option("--scenario", scenarios,
-                 "scenario NAME (looked up in $AUG_SCENARIO_PATH, then the source tree's and the "
-                 "installed data/scenarios) or PATH to a .toml file; repeat "
-                 "for several, or 'all' for every shipped scenario");
-  app.add_option("--controller", controller,
-                 "controller of the scenario file to run: stw, vgstw (or another name the file "
-                 "defines), or all")
-      ->capture_default_str();
-  app.add_option(
-         "--structure", structure,
-         "cascade (pitch loop commands the mass position; [cascade.*] gains) or paper "
-         "(the paper's single-loop law, sign corrected; [controllers.*] gains); default: the "
-         "file's 'structure', cascade when absent")
-      ->check(names_of<sim::Structure>());
-  app.add_option("--mode", mode,
-                 "sampled (zero-order hold, default of the shipped files) or continuous")
-      ->check(names_of<sim::Mode>());
-  app.add_option("--integrator", integrator, "plant integrator: rk4 or cvode (default: the file's)")
-      ->check(names_of<sim::Integrator>());
-  std::string pitch_reference;
-  app.add_option("--pitch-reference", pitch_reference,
-                 "shaped (theta_d ramps smoothly to the reference trim's pitch; the [reference] "
-                 "shaping keys) or step (the paper's step at t = 0); default: the file's "
-                 "'shaping', shaped when absent")
-      ->check(CLI::IsMember({"shaped", "step"}));
-  app.add_option("--sample-time", sample_time, "control sample time Ts [s] (default: the file's)");
-  app.add_option("--outer-sample-time", outer_sample_time,
-                 "the cascade's outer (pitch and buoyancy) sample time [s], a whole multiple of "
-                 "Ts; the mass loop runs at Ts (default: the file's outer_sample_time)");
-  app.add_option("--duration", duration, "simulated time [s] (default: the file's)");
-  app.add_option("--out", out_dir, "output folder DIR")->capture_default_str();
-  const unsigned cores = std::thread::hardware_concurrency();
-  int jobs = cores > 0 ? int(cores) : 1;
-  app.add_option("--jobs", jobs,
-                 "runs (scenario, controller pairs) in parallel threads; the files are the same "
-                 "for any N (default: the number of cores)")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
-  app.add_option("--thin", thin,
-                 "write every N-th row of the traces (metrics use all rows); default: the "
-                 "scenario file's `thin` (1 unless it says, e.g. the hour-long missions)")
-      ->check(CLI::Range(1, 1000000));
-  app.add_flag("--continue-past-envelope", continue_past,
-               "keep integrating after the first envelope exit until the state is no longer "
-               "finite (the first exit is still reported)");
-  app.add_flag("--list", list, "list the scenarios found and exit");
-  bool list_columns = false;
-  app.add_flag("--list-columns", list_columns,
-               "print the trace columns (name, unit, meaning) as a Markdown table and exit");
-  app.set_version_flag("--version", AUG_VERSION_STRING);
+  apps::SimOptions opt;
+  const auto app_ptr = apps::make_sim_cli(opt);
+  CLI::App& app = *app_ptr;
   if (const auto rc = apps::parse_command_line(app, argc, argv)) return *rc;
+  try {
+    apps::check_sim_options(app, opt);
+  } catch (const std::exception& e) {
+    std::cerr << "aug_sim: " << e.what() << "\n";
+    return apps::kExitUsage;
+  }
   apps::remove_temporaries_on_signal();  // SIGINT/SIGTERM: no *.partial left, exit 130/143
 
-  if (list_columns) {
+  if (opt.list_columns) {
     std::printf("| column | unit | meaning |\n|---|---|---|\n");
     for (const auto& c : sim::Columns<sim::TraceRow>::list)
       std::printf("| %s | %s | %s |\n", c.name, c.unit, c.meaning);
     return 0;
   }
   const auto dirs = scenario_dirs(argv[0]);
-  if (list) {
+  if (opt.list) {
     for (const auto& [name, path] : list_scenarios(dirs)) {
       std::string desc;
       try {
@@ -299,21 +239,21 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  if (scenarios.empty()) {
+  if (opt.scenarios.empty()) {
     std::cerr << "aug_sim: --scenario is required (try --list)\n" << app.help();
     return apps::kExitUsage;
   }
-  if (std::find(scenarios.begin(), scenarios.end(), "all") != scenarios.end()) {
-    scenarios.clear();
+  if (std::find(opt.scenarios.begin(), opt.scenarios.end(), "all") != opt.scenarios.end()) {
+    opt.scenarios.clear();
     for (const auto& entry : list_scenarios({dirs.begin(), dirs.end()}))
-      scenarios.push_back(entry.first);
+      opt.scenarios.push_back(entry.first);
   }
 
   // Everything that can be refused is checked before the first simulation runs.
   std::vector<sim::Scenario> loaded;
   std::vector<fs::path> loaded_files;  // the file of each loaded scenario
   try {
-    for (const auto& name : scenarios) {
+    for (const auto& name : opt.scenarios) {
       const auto path = find_scenario(name, dirs);
       if (!path) {
         std::string known;
@@ -324,47 +264,12 @@ int main(int argc, char** argv) {
         return apps::kExitUsage;
       }
       sim::Scenario sc = apps::read_scenario_file(*path);
-      if (!mode.empty()) sc.loop.mode = *sim::parse_name<sim::Mode>(mode);
-      if (!integrator.empty()) sc.integrator = *sim::parse_name<sim::Integrator>(integrator);
-      if (!pitch_reference.empty()) sc.shape_pitch = pitch_reference == "shaped";
-      if (sample_time) sc.loop.sample_time = *sample_time;
-      if (outer_sample_time) sc.outer_sample_time = *outer_sample_time;
-      if (duration) sc.loop.duration = *duration;
-      sc.loop.continue_past_envelope = continue_past;
-      if (const Status st = sc.loop.validate(); !st)
-        throw std::invalid_argument(to_message(st.error()));
-      if (const Result<int> n = sim::outer_decimation(sc); !n)
-        throw std::invalid_argument("outer sample time " + std::to_string(n.error().value) +
-                                    " s (outer_sample_time / --outer-sample-time) must be a "
-                                    "whole multiple >= 1 of the sample time " +
-                                    std::to_string(sc.loop.sample_time) + " s");
-      if (sc.loop.mode == sim::Mode::continuous && sc.integrator == sim::Integrator::cvode)
-        throw std::invalid_argument(
-            apps::mode_integrator_conflict(*path, !mode.empty(), !integrator.empty()));
-      if (!structure.empty()) sc.structure = *sim::parse_name<sim::Structure>(structure);
-      const std::string structure_name(sim::name_of(sc.structure));
-      if (sc.structure == sim::Structure::cascade && sc.cascades.empty())
-        throw std::invalid_argument("scenario '" + sc.name + "' has no [cascade.*] controllers");
-      if (sc.structure == sim::Structure::paper && sc.single_loops.empty())
-        throw std::invalid_argument("scenario '" + sc.name +
-                                    "' has no [controllers.*] controllers (structure paper)");
-      if (controller != "all") {
-        const auto other = [&](const auto& c) { return c.name != controller; };
-        auto& cs = sc.single_loops;
-        auto& cc = sc.cascades;
-        cs.erase(std::remove_if(cs.begin(), cs.end(), other), cs.end());
-        cc.erase(std::remove_if(cc.begin(), cc.end(), other), cc.end());
-        if (sc.structure == sim::Structure::paper ? cs.empty() : cc.empty())
-          throw std::invalid_argument("scenario '" + sc.name + "' has no controller '" +
-                                      controller + "' for structure " + structure_name);
-      }
-      apps::check_trace_size(*path, sc, thin.value_or(sc.thin));
-      apps::warn_late_events(*path, sc, std::cerr);
+      apps::prepare_run(sc, *path, opt, std::cerr);
       loaded.push_back(std::move(sc));
       loaded_files.push_back(*path);
     }
     apps::check_distinct_outputs(loaded_files, loaded);
-    apps::check_output_dir(out_dir);
+    apps::check_output_dir(opt.out_dir);
   } catch (const std::exception& e) {
     std::cerr << "aug_sim: " << e.what() << "\n";
     return apps::kExitUsage;
@@ -372,10 +277,10 @@ int main(int argc, char** argv) {
 
   std::vector<RunRecord> runs;
   try {
-    runs = run_all(loaded, out_dir, thin, unsigned(jobs));
-    apps::write_text_atomically(fs::path(out_dir) / "metrics.csv", metrics_csv(runs));
+    runs = run_all(loaded, opt.out_dir, opt.thin, unsigned(opt.jobs));
+    apps::write_text_atomically(fs::path(opt.out_dir) / "metrics.csv", metrics_csv(runs));
     if (std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) { return r.mission; }))
-      apps::write_text_atomically(fs::path(out_dir) / "yos.csv", yos_csv(runs));
+      apps::write_text_atomically(fs::path(opt.out_dir) / "yos.csv", yos_csv(runs));
   } catch (const std::exception& e) {
     std::cerr << "aug_sim: " << e.what() << "\n";
     return kExitRunFailed;
@@ -386,7 +291,7 @@ int main(int argc, char** argv) {
         r.result.status != sim::RunStatus::solver)
       std::printf("%s %s: mission %s, %zu yos flown\n", r.scenario.c_str(), r.controller.c_str(),
                   r.mission_complete ? "complete" : "cut short by the duration", r.yos.size());
-  std::printf("traces and metrics.csv written to %s\n", out_dir.c_str());
+  std::printf("traces and metrics.csv written to %s\n", opt.out_dir.c_str());
   const bool all_ok = std::all_of(runs.begin(), runs.end(), [](const RunRecord& r) {
     // A saturated or stalled run completed: its status warns, the exit code does not fail it.
     return r.result.status == sim::RunStatus::ok || r.result.status == sim::RunStatus::saturated ||

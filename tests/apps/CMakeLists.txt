@@ -82,6 +82,12 @@ if(TARGET aug_sim)
                    -DSECONDS=30 -P ${PROJECT_SOURCE_DIR}/tests/fuzz/RunFuzz.cmake)
   set_tests_properties(fuzz_scenario_reader PROPERTIES LABELS fuzz TIMEOUT 600
                                                        SKIP_REGULAR_EXPRESSION "FUZZ SKIPPED")
+  # The same for aug_sim's command line (apps/aug_sim_cli.hpp).
+  add_test(NAME fuzz_cli_parser
+           COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/fuzz
+                   -DSECONDS=30 -DHARNESS=fuzz_cli -P ${PROJECT_SOURCE_DIR}/tests/fuzz/RunFuzz.cmake)
+  set_tests_properties(fuzz_cli_parser PROPERTIES LABELS fuzz TIMEOUT 600
+                                                  SKIP_REGULAR_EXPRESSION "FUZZ SKIPPED")
   aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
   # The shipped scenarios' metrics against the stored reference (tolerance in the script).
   if(EXISTS /usr/bin/python3)
@@ -106,7 +112,7 @@ if(TARGET aug_sim)
     STDERR "unknown scenario 'no_such_scenario' \\(known:[^)]* nominal "
     COMMAND ${sim} --scenario no_such_scenario --out ${sim_scratch}/usage)
   foreach(ts 0 -1 nan)
-    aug_add_cli_test(apps_sim_sample_time_${ts} EXIT 2 STDERR "sample_time = ${ts}: must be > 0"
+    aug_add_cli_test(apps_sim_sample_time_${ts} EXIT 2 STDERR "--sample-time ${ts}: must be a finite number > 0"
       COMMAND ${sim} --scenario nominal --sample-time ${ts} --out ${sim_scratch}/usage)
   endforeach()
   aug_add_cli_test(apps_sim_malformed_file EXIT 2
