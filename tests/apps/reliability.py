@@ -210,6 +210,43 @@ elif CASE == "full_disk":
             fail(f"files left on the full disk: {files(mnt)}")
     finally:
         subprocess.run(["umount", mnt])
+elif CASE == "sigkill":
+    # SIGKILL cannot be caught: its temporary stays, and the next run into the folder removes it
+    # (and only such files: never one of a live process or another host, nor a finished file).
+    os.makedirs(out)
+    scenario = minimal(name="nominal", folder=os.path.join(WORK, "in"))
+    p = subprocess.Popen([SIM, "--scenario", scenario, "--structure", "paper", "--controller",
+                          "stw", "--duration", "20000", "--thin", "100", "--out", out],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while not any(f.endswith(".partial") for f in files(out)):
+        if p.poll() is not None or time.time() > deadline:
+            p.kill()
+            fail("no temporary appeared (the run ended or took too long to start)")
+        time.sleep(0.01)
+    p.send_signal(signal.SIGKILL)
+    p.wait(timeout=30)
+    killed = [f for f in files(out) if f.endswith(".partial")]
+    if len(killed) != 1 or f".{p.pid}@" not in killed[0]:
+        fail(f"expected one temporary of the killed pid {p.pid}: {files(out)}")
+    host = killed[0].split("@", 1)[1].rsplit(".", 2)[0]
+    sleeper = subprocess.Popen(["sleep", "120"])  # a live process on this host
+    keep = [f"nominal_stw.csv.{sleeper.pid}@{host}.abcdef.partial",   # a live writer
+            f"nominal_stw.csv.{p.pid}@not-{host}.abcdef.partial",    # another host's
+            "nominal_stw.csv.abcdef.partial",                         # not aug's pattern
+            f"notes.{p.pid}@{host}.abcdef.partial.txt"]
+    try:
+        for f in keep:
+            with open(os.path.join(out, f), "w") as fh:
+                fh.write("x\n")
+        q = run("--scenario", minimal(name="short"), "--controller", "stw", "--out", out, rc=0)
+    finally:
+        sleeper.kill()
+        sleeper.wait()
+    expect(q.stderr, "note: removed " + os.path.join(out, killed[0]))
+    want = sorted(keep + ["metrics.csv", "short_stw.csv"])
+    if files(out) != want:
+        fail(f"after the next run: {files(out)}, expected {want}")
 else:
     fail("unknown case")
 print(f"{CASE}: ok")

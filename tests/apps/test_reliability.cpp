@@ -1,7 +1,9 @@
 // Issue 16: the classes of failure a hostile user found, each tested as a class on the scenario
 // reader (the command line's share is in CMakeLists.txt and Reliability.cmake).
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -9,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 #include "../../apps/csv_writer.hpp"
@@ -242,6 +245,94 @@ TEST_CASE("reliability: an atomic file is the old one or a complete new one",
   const ::mode_t mask = ::umask(0);
   ::umask(mask);
   CHECK(((perms & fs::perms::others_read) != fs::perms::none) == ((mask & S_IROTH) == 0));
+}
+
+TEST_CASE("reliability: aug's temporary names are recognised exactly",
+          "[apps][reliability][files]") {
+  using aug::apps::parse_temporary_name;
+  aug::apps::TemporaryOwner o;
+  REQUIRE(parse_temporary_name("nominal_stw.csv.1234@vm.aB3xY9.partial", o));
+  CHECK(o.pid == 1234);
+  CHECK(o.host == "vm");
+  REQUIRE(parse_temporary_name("a.b@c.csv.77@node-1.cluster.example.ZZZZZZ.partial", o));
+  CHECK(o.pid == 77);
+  CHECK(o.host == "node-1.cluster.example");
+  REQUIRE(parse_temporary_name(".aug_write_test.99@vm", o));
+  CHECK(o.pid == 99);
+  for (const char* other :
+       {"nominal_stw.csv.aB3xY9.partial",           // before pids were in the name: kept
+        "nominal_stw.csv.1234@vm.aB3xY.partial",    // five random characters
+        "nominal_stw.csv.1234@vm.aB3x_9.partial",   // not mkstemp's alphabet
+        "nominal_stw.csv.1234@vm.aB3xY9.partial~",  // anything after
+        "nominal_stw.csv.1234@.aB3xY9.partial",     // no host
+        "nominal_stw.csv.@vm.aB3xY9.partial",       // no pid
+        "nominal_stw.csv.0123@vm.aB3xY9.partial",   // leading zero
+        "nominal_stw.csv.12a4@vm.aB3xY9.partial",   // not a number
+        "nominal_stw.csv.99999999999@vm.aB3xY9.partial", ".1234@vm.aB3xY9.partial",
+        "nominal_stw.csv.1234@v_m.aB3xY9.partial", ".aug_write_test.12@", ".aug_write_test.x@vm",
+        "nominal_stw.csv", "metrics.csv.partial"}) {
+    INFO(other);
+    CHECK_FALSE(parse_temporary_name(other, o));
+  }
+  // AtomicFile's own temporary carries this process and host.
+  const fs::path dir = scratch_file("").parent_path() / "names";
+  fs::create_directories(dir);
+  aug::apps::AtomicFile f(dir / "t.csv");
+  REQUIRE(parse_temporary_name(fs::path(f.temporary()).filename().string(), o));
+  CHECK(o.pid == long(::getpid()));
+  CHECK(o.host == aug::apps::temporary_host());
+}
+
+TEST_CASE("reliability: only the temporaries of dead runs on this host are removed",
+          "[apps][reliability][files]") {
+  const fs::path dir = scratch_file("").parent_path() / "stale";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A pid that has ended: a child that exits at once, reaped.
+  const ::pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  REQUIRE(child > 0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const std::string host = aug::apps::temporary_host();
+  const std::string dead = std::to_string(child) + "@" + host;
+  const std::string live = std::to_string(::getppid()) + "@" + host;
+  const auto touch = [&](const std::string& name) {
+    std::ofstream(dir / name) << "x\n";
+    return dir / name;
+  };
+  const fs::path stale = touch("n_stw.csv." + dead + ".abc123.partial");
+  const fs::path probe = touch(".aug_write_test." + dead);
+  const fs::path alive = touch("n_stw.csv." + live + ".abc123.partial");
+  const fs::path other_host =
+      touch("n_stw.csv." + std::to_string(child) + "@elsewhere.abc123.partial");
+  const fs::path old_style = touch("n_stw.csv.abc123.partial");
+  const fs::path finished = touch("n_stw.csv");
+  const fs::path locked = touch("n_vgstw.csv." + dead + ".xyz789.partial");
+  fs::create_directories(dir / ("d.csv." + dead + ".qqqqqq.partial"));        // a folder: kept
+  fs::create_symlink(finished, dir / ("l.csv." + dead + ".llllll.partial"));  // a link: kept
+  // A live writer in another pid namespace holds its lock: kept although its pid looks dead.
+  const int fd = ::open(locked.c_str(), O_RDONLY);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  // (flock locks belong to the open file: the cleaner's own open conflicts like another
+  // process's would.)
+  const auto removed = aug::apps::remove_stale_temporaries(dir);
+  ::close(fd);
+  CHECK(removed.size() == 2);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK_FALSE(fs::exists(probe));
+  for (const fs::path& kept : {alive, other_host, old_style, finished, locked})
+    CHECK(fs::exists(kept));
+  CHECK(fs::is_directory(dir / ("d.csv." + dead + ".qqqqqq.partial")));
+  CHECK(fs::is_symlink(dir / ("l.csv." + dead + ".llllll.partial")));
+  // check_output_dir does it, and names each removal.
+  touch("n_stw.csv." + dead + ".abc124.partial");
+  std::ostringstream log;
+  aug::apps::check_output_dir(dir, &log);
+  CHECK_THAT(log.str(), Catch::Contains("n_stw.csv." + dead + ".abc124.partial"));
+  CHECK_FALSE(fs::exists(dir / ("n_stw.csv." + dead + ".abc124.partial")));
+  CHECK_FALSE(fs::exists(locked));  // its lock went with its writer: stale now
 }
 
 TEST_CASE("reliability: each input the fuzzer found is refused with a message",
