@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../../apps/scenario_file.hpp"
+#include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
 
 namespace {
@@ -37,8 +38,7 @@ fs::path sawtooth_with(const std::string& key, const std::string& line) {
     const std::size_t m = text.find("\n[mission]") + 1;
     text.insert(text.find('\n', m) + 1, line + "\n");
   }
-  const fs::path p = fs::temp_directory_path() /
-                     (std::to_string(::getpid()) + "_aug_test_mission_" + key + ".toml");
+  const fs::path p = aug::test::scratch_path("aug_test_mission_" + key + ".toml");
   std::ofstream(p) << text;
   return p;
 }
@@ -146,8 +146,7 @@ namespace {
 fs::path sawtooth_with_ocean(const std::string& ocean) {
   std::string text = sawtooth_text();
   text.insert(text.find("[envelope]"), ocean + "\n");
-  const fs::path p =
-      fs::temp_directory_path() / (std::to_string(::getpid()) + "_aug_test_mission_ocean.toml");
+  const fs::path p = aug::test::scratch_path("aug_test_mission_ocean.toml");
   std::ofstream(p) << text;
   return p;
 }

@@ -16,6 +16,7 @@
 
 #include "../../apps/csv_writer.hpp"
 #include "../../apps/scenario_file.hpp"
+#include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
 
 namespace {
@@ -32,16 +33,8 @@ std::string minimal_text() {
 }
 
 /// The scratch folder of this process, removed at exit.
-const fs::path& scratch_dir() {
-  struct Dir {
-    fs::path path = fs::temp_directory_path() / ("aug_reliability." + std::to_string(::getpid()));
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static const Dir dir;
-  return dir.path;
+fs::path scratch_dir() {
+  return aug::test::scratch_path("reliability");
 }
 
 /// `text` written to a scratch file of this process.

@@ -14,12 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
 
 namespace {
-// A temporary path of this process: ctest runs the test cases in parallel processes.
+// A temporary path of this process, removed with its scratch folder when the process exits.
 std::filesystem::path unique_temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
+  return aug::test::scratch_path(name);
 }
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../../apps/scenario_file.hpp"
+#include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
 
 namespace {
@@ -35,8 +36,7 @@ k2 = 0.004
 
 /// Writes the minimal scenario plus `extra` to a scratch file and returns its path.
 fs::path scenario_with(const std::string& extra, const std::string& stem = "world") {
-  const fs::path dir =
-      fs::temp_directory_path() / ("aug_test_scenario_world." + std::to_string(::getpid()));
+  const fs::path dir = aug::test::scratch_path("scenario_world");
   fs::create_directories(dir);
   const fs::path file = dir / (stem + ".toml");
   std::ofstream(file) << kMinimal << extra;
@@ -254,8 +254,7 @@ k1 = 0.85
 k2 = 0.35
 )";
 std::string cascade_error_of(const std::string& extra) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("aug_test_scenario_world." + std::to_string(::getpid()));
+  const fs::path dir = aug::test::scratch_path("scenario_world");
   fs::create_directories(dir);
   const fs::path file = dir / "servo.toml";
   std::ofstream(file) << kCascade << extra;
@@ -279,8 +278,7 @@ m_b_max = 1.25
 TEST_CASE("[actuators] model: ideal by default, servo keys read", "[apps][scenario][actuators]") {
   const auto ideal = read_scenario_file(scenario_with(""));
   CHECK_FALSE(ideal.loop.actuators.servo());
-  const fs::path dir =
-      fs::temp_directory_path() / ("aug_test_scenario_world." + std::to_string(::getpid()));
+  const fs::path dir = aug::test::scratch_path("scenario_world");
   const fs::path file = dir / "servo_keys.toml";
   std::ofstream(file) << kCascade << kServo
                       << "mass_deadband = 0.0012\nmass_backlash = 0.0005\npump_deadband = 20.0\n"

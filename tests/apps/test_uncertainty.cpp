@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "../../apps/mc_runner.hpp"
+#include "../support/scratch.hpp"
 
 using namespace aug;
 namespace fs = std::filesystem;
@@ -143,8 +144,7 @@ TEST_CASE("aug_sim's reader ignores [uncertainty], [success], [tune], but only a
   std::ifstream in(fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "nominal.toml");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK_NOTHROW(apps::read_scenario_file(kRobustness));
-  const fs::path bad =
-      fs::temp_directory_path() / ("aug_uncertainty_" + std::to_string(::getpid()) + "_bad.toml");
+  const fs::path bad = aug::test::scratch_path("aug_uncertainty_bad.toml");
   {
     std::ofstream out(bad);
     out << "tune = 3\n" << text;

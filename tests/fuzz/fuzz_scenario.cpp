@@ -12,16 +12,15 @@
 #include "../../apps/scenario_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  struct Scratch {  // one file per process, removed at exit
-    std::string path = "/tmp/aug_fuzz_scenario." + std::to_string(::getpid()) + ".toml";
-    ~Scratch() { ::unlink(path.c_str()); }
-  };
-  static const Scratch scratch;
-  const std::string& path = scratch.path;
+  // One file per process, removed after each input (libFuzzer's exit skips static destructors).
+  static const std::string path = "/tmp/aug_fuzz_scenario." + std::to_string(::getpid()) + ".toml";
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return 0;
   std::fwrite(data, 1, size, f);
   std::fclose(f);
+  struct Remove {
+    ~Remove() { ::unlink(path.c_str()); }
+  } remove;
   try {
     (void)aug::apps::read_scenario_file(path);
   } catch (const aug::apps::ScenarioError&) {
