@@ -46,10 +46,19 @@ std::vector<fs::path> scenario_dirs(const char* argv0) {
 std::optional<fs::path> find_scenario(const std::string& arg, const std::vector<fs::path>& dirs) {
   const bool is_path = arg.find('/') != std::string::npos ||
                        (arg.size() > 5 && arg.compare(arg.size() - 5, 5, ".toml") == 0);
-  if (is_path) return fs::exists(arg) ? std::optional<fs::path>(arg) : std::nullopt;
+  // exists() with an error code: a name too long for a path is refused by the caller, not thrown
+  // as a filesystem_error quoting the whole path.
+  const auto exists = [&](const fs::path& p) {
+    std::error_code ec;
+    const bool e = fs::exists(p, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+      throw std::invalid_argument("--scenario " + apps::shown(arg) + ": " + ec.message());
+    return e;
+  };
+  if (is_path) return exists(arg) ? std::optional<fs::path>(arg) : std::nullopt;
   for (const auto& d : dirs) {
     const fs::path p = d / (arg + ".toml");
-    if (fs::exists(p)) return p;
+    if (exists(p)) return p;
   }
   return std::nullopt;
 }
@@ -259,7 +268,7 @@ int main(int argc, char** argv) {
         std::string known;
         for (const auto& entry : list_scenarios(dirs))
           known += " " + entry.first;
-        std::cerr << "aug_sim: unknown scenario '" << name << "' (known:" << known
+        std::cerr << "aug_sim: unknown scenario " << apps::shown(name) << " (known:" << known
                   << "; or give a path to a .toml file)\n";
         return apps::kExitUsage;
       }

@@ -44,6 +44,33 @@ CLI::IsMember names_of() {
 }
 }  // namespace sim_cli_detail
 
+/// A command-line value as a message shows it: in quotes, control characters escaped (\n, \xHH:
+/// a name with a newline does not break the message's line), and cut after 200 characters with
+/// the full length (a 100 kB argument is not echoed whole).
+inline std::string shown(const std::string& v) {
+  std::string out = "'";
+  std::size_t n = 0;
+  for (const char c : v) {
+    if (++n > 200) break;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  out += "'";
+  if (v.size() > 200) out += "... (" + std::to_string(v.size()) + " characters)";
+  return out;
+}
+
 /// aug_sim's CLI11 application, its options bound to `o` (which must outlive it).
 inline std::unique_ptr<CLI::App> make_sim_cli(SimOptions& o) {
   using sim_cli_detail::names_of;
@@ -164,8 +191,8 @@ inline void prepare_run(sim::Scenario& sc, const std::filesystem::path& file, co
     cs.erase(std::remove_if(cs.begin(), cs.end(), other), cs.end());
     cc.erase(std::remove_if(cc.begin(), cc.end(), other), cc.end());
     if (sc.structure == sim::Structure::paper ? cs.empty() : cc.empty())
-      throw std::invalid_argument("scenario '" + sc.name + "' has no controller '" + o.controller +
-                                  "' for structure " + structure_name);
+      throw std::invalid_argument("scenario '" + sc.name + "' has no controller " +
+                                  shown(o.controller) + " for structure " + structure_name);
   }
   check_trace_size(file, sc, o.thin.value_or(sc.thin));
   warn_late_events(file, sc, warn);

@@ -749,8 +749,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   if (top.has("outer_sample_time")) sc.outer_sample_time = top.positive("outer_sample_time", 0);
   if (const Result<int> n = sim::outer_decimation(sc); !n)
     top.fail("outer_sample_time", "must be a whole multiple >= 1 of sample_time (" +
-                                      std::to_string(loop.sample_time) + " s), got " +
-                                      std::to_string(sc.outer_sample_time) + " s");
+                                      detail::Section::shortest(loop.sample_time) + " s), got " +
+                                      detail::Section::shortest(sc.outer_sample_time) + " s");
   loop.mode = top.choice("mode", sim::Mode::sampled);
   sc.integrator = top.choice("integrator", sim::Integrator::rk4);
   // At most kMaxRk4Substeps: more takes hours per run; a finer control needs a lower sample_time.
@@ -769,6 +769,9 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   sc.initial = detail::read_glide(initial_keys, sc.plant);
   sc.initial_depth = initial_keys.number("depth", 0);
   if (sc.initial_depth < 0) initial_keys.fail("depth", "must be >= 0 (below the sea surface)");
+  // Beyond the deepest ocean the depth is no glider's, and g z (the pump's work) overflows.
+  if (sc.initial_depth > 11000)
+    initial_keys.fail("depth", "must be <= 11000 m (the deepest ocean)");
   const bool mission = top.has("mission");  // its legs are the references
   if (mission) {
     for (const char* key : {"glide_angle", "speed", "clip"})

@@ -67,7 +67,7 @@ if(TARGET aug_sim)
   # Issue 16: too-big runs, one file from two runs, late events, messages, signals, concurrent
   # runs into one folder, a full disk, SIGKILL's leftovers (tests/apps/reliability.py; 77 = skipped).
   if(EXISTS /usr/bin/python3)
-    foreach(case too_big same_stem late_event messages sigint sigterm concurrent full_disk sigkill)
+    foreach(case too_big same_stem late_event messages sigint sigterm concurrent full_disk sigkill hostile)
       add_test(NAME apps_reliability_${case}
                COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability.py ${sim}
                        ${sim_scratch}/reliability_${case} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures

@@ -134,6 +134,51 @@ elif CASE == "messages":
         p = run("--scenario", path, "--out", out, rc=2)
         expect(p.stderr, f"key '{table}.speed'", "valid range 0 < V <= 5 m/s")
 
+elif CASE == "hostile":
+    # Variants a hostile user tries (issue 16, second pass): each refused (exit 2) with a short
+    # message naming the option or key and the value as written; nothing written; no hang.
+    f = minimal()
+    long_name = "a" * 100000
+    p = run("--scenario", long_name, "--out", out, rc=2, timeout=30)
+    expect(p.stderr, "--scenario 'aaaa", "(100000 characters)", "File name too long")
+    if len(p.stderr) > 1000:
+        fail(f"a {len(p.stderr)}-character message for a long name")
+    p = run("--scenario", "a" * 300 + ".toml", "--out", out, rc=2, timeout=30)
+    expect(p.stderr, "(305 characters): File name too long")
+    p = run("--scenario", "a\nb\x01", "--out", out, rc=2)
+    expect(p.stderr, "unknown scenario 'a\\nb\\x01' (known:")
+    p = run("--scenario", f, "--controller", "c\nd", "--out", out, rc=2)
+    expect(p.stderr, "has no controller 'c\\nd'")
+    with open(os.path.join(WORK, "a_file"), "w") as fh:
+        fh.write("x\n")
+    for target in (os.path.join(WORK, "a_file"), os.path.join(WORK, "a_file", "sub")):
+        p = run("--scenario", f, "--out", target, rc=2)
+        expect(p.stderr, f"output folder {target} cannot be created: Not a directory")
+    fifo = os.path.join(WORK, "fifo.toml")
+    os.mkfifo(fifo)
+    for path in (fifo, "/dev/zero", "/dev/null"):
+        p = run("--scenario", path, "--out", out, rc=2, timeout=30)
+        expect(p.stderr, f"{path}: not a regular file")
+    for option in ("--duration", "--sample-time", "--outer-sample-time"):
+        for v in ("nan", "-inf", "0", "-1e308"):
+            p = run("--scenario", f, option, v, "--out", out, rc=2)
+            expect(p.stderr, f"aug_sim: {option} {v}: must be a finite number > 0")
+    p = run("--scenario", minimal("#top\nouter_sample_time = 1e308\n", name="ost"), "--out", out,
+            rc=2)
+    expect(p.stderr, "key 'outer_sample_time'", "sample_time (0.001 s), got 1e+308 s")
+    p = run("--scenario", f, "--outer-sample-time", "1e-9", "--out", out, rc=2)
+    expect(p.stderr, "outer sample time 1e-09 s (--outer-sample-time) must be a whole multiple "
+           ">= 1 of the sample time 0.001 s (key 'sample_time')")
+    with open(os.path.join(FIXTURES, "minimal.toml")) as fh:
+        text = fh.read().replace("[initial]\n", "[initial]\ndepth = 1e308\n")
+    deep = os.path.join(WORK, "deep_start.toml")
+    with open(deep, "w") as fh:
+        fh.write(text)
+    p = run("--scenario", deep, "--out", out, rc=2)
+    expect(p.stderr, "key 'initial.depth'", "must be <= 11000 m")
+    if files(out):
+        fail(f"files written despite the refusals: {files(out)}")
+
 elif CASE in ("sigint", "sigterm"):
     sig, want = (signal.SIGINT, 130) if CASE == "sigint" else (signal.SIGTERM, 143)
     os.makedirs(out)
