@@ -28,17 +28,21 @@ struct EnergyModel {
   double hotel_power = 0.5;  ///< [W] constant
 
   [[nodiscard]] Status validate() const noexcept {
-    const auto fraction = [](double v) { return std::isfinite(v) && v > 0 && v <= 1; };
-    if (!fraction(pump_efficiency))
-      return Error{"energy.pump_efficiency", "must be in (0, 1]", pump_efficiency};
-    if (!fraction(drive_efficiency))
-      return Error{"energy.drive_efficiency", "must be in (0, 1]", drive_efficiency};
-    if (!fraction(regeneration_efficiency))
+    // The bill divides by the pump's and the drive's efficiency: below 1 % (no real pump or drive)
+    // a tiny one overflows it to inf; a power beyond 1 kW (a glider's are ~1 W) overflows it over
+    // a long mission.
+    const auto fraction = [](double v, double lo) { return std::isfinite(v) && v >= lo && v <= 1; };
+    if (!fraction(pump_efficiency, 0.01))
+      return Error{"energy.pump_efficiency", "must be in [0.01, 1]", pump_efficiency};
+    if (!fraction(drive_efficiency, 0.01))
+      return Error{"energy.drive_efficiency", "must be in [0.01, 1]", drive_efficiency};
+    if (!(std::isfinite(regeneration_efficiency) && regeneration_efficiency > 0 &&
+          regeneration_efficiency <= 1))
       return Error{"energy.regeneration_efficiency", "must be in (0, 1]", regeneration_efficiency};
-    if (!std::isfinite(valve_power) || valve_power < 0)
-      return Error{"energy.valve_power", "must be >= 0 W", valve_power};
-    if (!std::isfinite(hotel_power) || hotel_power < 0)
-      return Error{"energy.hotel_power", "must be >= 0 W", hotel_power};
+    if (!(valve_power >= 0 && valve_power <= 1000))
+      return Error{"energy.valve_power", "must be in 0..1000 W", valve_power};
+    if (!(hotel_power >= 0 && hotel_power <= 1000))
+      return Error{"energy.hotel_power", "must be in 0..1000 W", hotel_power};
     return Ok{};
   }
 };
