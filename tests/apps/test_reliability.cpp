@@ -368,6 +368,8 @@ TEST_CASE("reliability: extreme values of every numeric key: refused naming a ke
               {"ocean", "compressibility"},
               {"actuators", "saturation_time"},
               {"energy", "pump_efficiency"},
+              {"ocean.vertical_velocity", "wavelength"},
+              {"ocean.vertical_velocity", "period"},
               {"energy", "drive_efficiency"},
               {"energy", "hotel_power"},
               {"actuators", "r_p1_max"},

@@ -140,6 +140,24 @@ TEST_CASE("ocean: the internal wave's phase is seeded, the wave as written", "[s
   CHECK(v.at(10, 20) == Approx(0.05 * std::sin(2 * kPi * 20 / 100 - 2 * kPi * 10 / 200 + 0.3)));
 }
 
+TEST_CASE("ocean: an internal wave too short or too fast to compute is refused", "[sim][ocean]") {
+  // 2 pi / 1e-308 overflows to inf: the run failed at t = 0 with a non-finite state (issue 16).
+  aug::sim::Ocean o;
+  o.vertical.amplitude = 0.01;
+  REQUIRE(o.validate().ok());
+  for (double bad : {1e-308, 5e-324, 0.5}) {
+    o.vertical.wavelength = bad;
+    CHECK(std::string(o.validate().error().field) == "ocean.vertical_velocity.wavelength");
+    o.vertical.wavelength = 100;
+    o.vertical.period = bad;
+    CHECK(std::string(o.validate().error().field) == "ocean.vertical_velocity.period");
+    o.vertical.period = 600;
+  }
+  o.vertical.period = 0;  // frozen
+  o.vertical.wavelength = 1;
+  CHECK(o.validate().ok());
+}
+
 TEST_CASE("ocean: a denser sea makes the plant lighter", "[sim][ocean]") {
   GliderWorld world;
   world.ocean.change_rho = 1;  // a step at t = 0

@@ -266,10 +266,11 @@ struct Ocean {
     const VerticalVelocity& v = vertical;
     if (!std::isfinite(v.amplitude) || std::abs(v.amplitude) > 1)
       return Error{"ocean.vertical_velocity.amplitude", "must be within +-1 m/s", v.amplitude};
-    if (!positive(v.wavelength))
-      return Error{"ocean.vertical_velocity.wavelength", "must be > 0", v.wavelength};
-    if (!std::isfinite(v.period) || v.period < 0)
-      return Error{"ocean.vertical_velocity.period", "must be >= 0 (0: frozen)", v.period};
+    // Internal waves are metres long and minutes slow; 2 pi / 1e-308 would overflow to inf.
+    if (!(std::isfinite(v.wavelength) && v.wavelength >= 1))
+      return Error{"ocean.vertical_velocity.wavelength", "must be >= 1 m", v.wavelength};
+    if (!std::isfinite(v.period) || !(v.period == 0 || v.period >= 1))
+      return Error{"ocean.vertical_velocity.period", "must be 0 (frozen) or >= 1 s", v.period};
     if (!std::isfinite(v.phase)) return Error{"ocean.vertical_velocity.phase", "must be finite"};
     const HorizontalCurrent& c = current;
     if (!std::isfinite(c.uniform) || std::abs(c.uniform) > 3)
