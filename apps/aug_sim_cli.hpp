@@ -3,6 +3,8 @@
 // their values that need neither the disk nor a simulation. aug_sim's main() and the CLI fuzzer
 // (tests/fuzz/fuzz_cli.cpp) both use it, so the fuzzer parses exactly what aug_sim parses.
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +21,7 @@
 #include "aug/sim/scenario.hpp"
 #include "aug/version.hpp"
 #include "cli_parse.hpp"
+#include "csv_writer.hpp"
 #include "run_checks.hpp"
 
 namespace aug::apps {
@@ -193,6 +196,21 @@ inline void prepare_run(sim::Scenario& sc, const std::filesystem::path& file, co
     if (sc.structure == sim::Structure::paper ? cs.empty() : cc.empty())
       throw std::invalid_argument("scenario '" + sc.name + "' has no controller " +
                                   shown(o.controller) + " for structure " + structure_name);
+  }
+  // Each trace's temporary (csv_writer.hpp) must fit a file name (255 bytes), or the run would
+  // fail only when its turn to write comes.
+  const std::size_t suffix =
+      std::string("." + std::to_string(::getpid()) + "@" + temporary_host() + ".XXXXXX.partial")
+          .size();
+  for (const std::string& ctrl : sc.controller_names()) {
+    const std::string trace = sc.name + "_" + ctrl + ".csv";
+    if (trace.size() + suffix > 255)
+      throw std::invalid_argument(file.string() + ": the trace name " + shown(trace) +
+                                  " is too long: its " + std::to_string(trace.size()) +
+                                  " characters and its temporary's suffix of " +
+                                  std::to_string(suffix) +
+                                  " exceed the 255 of a file name; use a shorter file or "
+                                  "controller name");
   }
   check_trace_size(file, sc, o.thin.value_or(sc.thin));
   warn_late_events(file, sc, warn);

@@ -176,6 +176,10 @@ elif CASE == "hostile":
         fh.write(text)
     p = run("--scenario", deep, "--out", out, rc=2)
     expect(p.stderr, "key 'initial.depth'", "must be <= 11000 m")
+    stem = "s" * 240
+    p = run("--scenario", minimal(name=stem), "--out", out, rc=2)
+    expect(p.stderr, "the trace name 'sss", "is too long: its 248 characters and its temporary's suffix of",
+           "exceed the 255 of a file name")
     if files(out):
         fail(f"files written despite the refusals: {files(out)}")
 
