@@ -134,6 +134,55 @@ elif CASE == "messages":
         p = run("--scenario", path, "--out", out, rc=2)
         expect(p.stderr, f"key '{table}.speed'", "valid range 0 < V <= 5 m/s")
 
+elif CASE == "hostile":
+    # Variants a hostile user tries (issue 16, second pass): each refused (exit 2) with a short
+    # message naming the option or key and the value as written; nothing written; no hang.
+    f = minimal()
+    long_name = "a" * 100000
+    p = run("--scenario", long_name, "--out", out, rc=2, timeout=30)
+    expect(p.stderr, "--scenario 'aaaa", "(100000 characters)", "File name too long")
+    if len(p.stderr) > 1000:
+        fail(f"a {len(p.stderr)}-character message for a long name")
+    p = run("--scenario", "a" * 300 + ".toml", "--out", out, rc=2, timeout=30)
+    expect(p.stderr, "(305 characters): File name too long")
+    p = run("--scenario", "a\nb\x01", "--out", out, rc=2)
+    expect(p.stderr, "unknown scenario 'a\\nb\\x01' (known:")
+    p = run("--scenario", f, "--controller", "c\nd", "--out", out, rc=2)
+    expect(p.stderr, "has no controller 'c\\nd'")
+    with open(os.path.join(WORK, "a_file"), "w") as fh:
+        fh.write("x\n")
+    for target in (os.path.join(WORK, "a_file"), os.path.join(WORK, "a_file", "sub")):
+        p = run("--scenario", f, "--out", target, rc=2)
+        expect(p.stderr, f"output folder {target} cannot be created: Not a directory")
+    fifo = os.path.join(WORK, "fifo.toml")
+    os.mkfifo(fifo)
+    for path in (fifo, "/dev/zero", "/dev/null"):
+        p = run("--scenario", path, "--out", out, rc=2, timeout=30)
+        expect(p.stderr, f"{path}: not a regular file")
+    for option in ("--duration", "--sample-time", "--outer-sample-time"):
+        for v in ("nan", "-inf", "0", "-1e308"):
+            p = run("--scenario", f, option, v, "--out", out, rc=2)
+            expect(p.stderr, f"aug_sim: {option} {v}: must be a finite number > 0")
+    p = run("--scenario", minimal("#top\nouter_sample_time = 1e308\n", name="ost"), "--out", out,
+            rc=2)
+    expect(p.stderr, "key 'outer_sample_time'", "sample_time (0.001 s), got 1e+308 s")
+    p = run("--scenario", f, "--outer-sample-time", "1e-9", "--out", out, rc=2)
+    expect(p.stderr, "outer sample time 1e-09 s (--outer-sample-time) must be a whole multiple "
+           ">= 1 of the sample time 0.001 s (key 'sample_time')")
+    with open(os.path.join(FIXTURES, "minimal.toml")) as fh:
+        text = fh.read().replace("[initial]\n", "[initial]\ndepth = 1e308\n")
+    deep = os.path.join(WORK, "deep_start.toml")
+    with open(deep, "w") as fh:
+        fh.write(text)
+    p = run("--scenario", deep, "--out", out, rc=2)
+    expect(p.stderr, "key 'initial.depth'", "must be <= 11000 m")
+    stem = "s" * 240
+    p = run("--scenario", minimal(name=stem), "--out", out, rc=2)
+    expect(p.stderr, "the trace name 'sss", "is too long: its 248 characters and its temporary's suffix of",
+           "exceed the 255 of a file name")
+    if files(out):
+        fail(f"files written despite the refusals: {files(out)}")
+
 elif CASE in ("sigint", "sigterm"):
     sig, want = (signal.SIGINT, 130) if CASE == "sigint" else (signal.SIGTERM, 143)
     os.makedirs(out)
@@ -210,6 +259,43 @@ elif CASE == "full_disk":
             fail(f"files left on the full disk: {files(mnt)}")
     finally:
         subprocess.run(["umount", mnt])
+elif CASE == "sigkill":
+    # SIGKILL cannot be caught: its temporary stays, and the next run into the folder removes it
+    # (and only such files: never one of a live process or another host, nor a finished file).
+    os.makedirs(out)
+    scenario = minimal(name="nominal", folder=os.path.join(WORK, "in"))
+    p = subprocess.Popen([SIM, "--scenario", scenario, "--structure", "paper", "--controller",
+                          "stw", "--duration", "20000", "--thin", "100", "--out", out],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while not any(f.endswith(".partial") for f in files(out)):
+        if p.poll() is not None or time.time() > deadline:
+            p.kill()
+            fail("no temporary appeared (the run ended or took too long to start)")
+        time.sleep(0.01)
+    p.send_signal(signal.SIGKILL)
+    p.wait(timeout=30)
+    killed = [f for f in files(out) if f.endswith(".partial")]
+    if len(killed) != 1 or f".{p.pid}@" not in killed[0]:
+        fail(f"expected one temporary of the killed pid {p.pid}: {files(out)}")
+    host = killed[0].split("@", 1)[1].rsplit(".", 2)[0]
+    sleeper = subprocess.Popen(["sleep", "120"])  # a live process on this host
+    keep = [f"nominal_stw.csv.{sleeper.pid}@{host}.abcdef.partial",   # a live writer
+            f"nominal_stw.csv.{p.pid}@not-{host}.abcdef.partial",    # another host's
+            "nominal_stw.csv.abcdef.partial",                         # not aug's pattern
+            f"notes.{p.pid}@{host}.abcdef.partial.txt"]
+    try:
+        for f in keep:
+            with open(os.path.join(out, f), "w") as fh:
+                fh.write("x\n")
+        q = run("--scenario", minimal(name="short"), "--controller", "stw", "--out", out, rc=0)
+    finally:
+        sleeper.kill()
+        sleeper.wait()
+    expect(q.stderr, "note: removed " + os.path.join(out, killed[0]))
+    want = sorted(keep + ["metrics.csv", "short_stw.csv"])
+    if files(out) != want:
+        fail(f"after the next run: {files(out)}, expected {want}")
 else:
     fail("unknown case")
 print(f"{CASE}: ok")
