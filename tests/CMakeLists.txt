@@ -4,6 +4,17 @@ include(Catch)
 # One Catch2 main, compiled once and shared by every test executable.
 add_library(aug_catch_main OBJECT catch_main.cpp)
 target_link_libraries(aug_catch_main PUBLIC Catch2::Catch2 aug_project_options)
+# Catch2's runner (not the code under test) at -O1: half the compile time of -O3 (30 s of CPU),
+# and the run time of the suite is in the tests' own translation units.
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+
+# One precompiled header (Catch2 and Eigen, ~2.7 s of parsing per file) built once per build and
+# reused by every test executable: compile options must match, hence the same link interface.
+# A source that configures Eigen or Catch2 with a #define (EIGEN_RUNTIME_NO_MALLOC in the no-alloc
+# tests) must see those headers after its #define, so it is compiled without the header.
+add_library(aug_test_pch OBJECT pch.cpp)
+target_link_libraries(aug_test_pch PRIVATE aug::aug Catch2::Catch2 aug_project_options)
+target_precompile_headers(aug_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
 
 # aug_add_catch_test(<name> <sources...> [LIBS <targets...>])
 function(aug_add_catch_test name)
@@ -11,10 +22,18 @@ function(aug_add_catch_test name)
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} $<TARGET_OBJECTS:aug_catch_main>)
   target_link_libraries(${name} PRIVATE aug::aug Catch2::Catch2 aug_project_options ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE AUG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_precompile_headers(${name} REUSE_FROM aug_test_pch)
+  foreach(src ${ARG_UNPARSED_ARGUMENTS})
+    get_filename_component(path ${src} ABSOLUTE)
+    file(STRINGS ${path} configures REGEX "^#define (EIGEN|CATCH)_")
+    if(configures)
+      set_source_files_properties(${src} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+    endif()
+  endforeach()
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(layer model control estimation sim apps tools package embedded capi)
+foreach(layer model control estimation sim apps tools package embedded capi cost)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
