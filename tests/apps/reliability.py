@@ -54,6 +54,22 @@ def minimal(extra="", name="minimal", folder=None):
     return path
 
 
+def start_long_run(out, stream):
+    """A long run that stays submerged (minimal() starts it at 500 m), returned once its temporary
+    exists in out: still running when the caller signals it."""
+    scenario = minimal(name="nominal", folder=os.path.join(WORK, "in"))
+    p = subprocess.Popen([SIM, "--scenario", scenario, "--structure", "paper", "--controller",
+                          "stw", "--duration", "20000", "--thin", "100", "--out", out],
+                         stdout=stream, stderr=stream)
+    deadline = time.time() + 60
+    while not any(f.endswith(".partial") for f in files(out)):
+        if p.poll() is not None or time.time() > deadline:
+            p.kill()
+            fail("no temporary appeared (the run ended or took too long to start)")
+        time.sleep(0.01)
+    return p
+
+
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 out = os.path.join(WORK, "out")
@@ -189,17 +205,7 @@ elif CASE in ("sigint", "sigterm"):
     good = os.path.join(out, "nominal_stw.csv")
     with open(good, "w") as fh:
         fh.write("a previous good file\n")
-    # A long run that stays submerged (minimal() starts it at 500 m): still running at the signal.
-    scenario = minimal(name="nominal", folder=os.path.join(WORK, "in"))
-    p = subprocess.Popen([SIM, "--scenario", scenario, "--structure", "paper", "--controller",
-                          "stw", "--duration", "20000", "--thin", "100", "--out", out],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    deadline = time.time() + 60
-    while not any(f.endswith(".partial") for f in files(out)):
-        if p.poll() is not None or time.time() > deadline:
-            p.kill()
-            fail("no temporary appeared (the run ended or took too long to start)")
-        time.sleep(0.01)
+    p = start_long_run(out, subprocess.PIPE)
     time.sleep(0.2)  # well inside the trace
     p.send_signal(sig)
     try:
@@ -263,16 +269,7 @@ elif CASE == "sigkill":
     # SIGKILL cannot be caught: its temporary stays, and the next run into the folder removes it
     # (and only such files: never one of a live process or another host, nor a finished file).
     os.makedirs(out)
-    scenario = minimal(name="nominal", folder=os.path.join(WORK, "in"))
-    p = subprocess.Popen([SIM, "--scenario", scenario, "--structure", "paper", "--controller",
-                          "stw", "--duration", "20000", "--thin", "100", "--out", out],
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 60
-    while not any(f.endswith(".partial") for f in files(out)):
-        if p.poll() is not None or time.time() > deadline:
-            p.kill()
-            fail("no temporary appeared (the run ended or took too long to start)")
-        time.sleep(0.01)
+    p = start_long_run(out, subprocess.DEVNULL)
     p.send_signal(signal.SIGKILL)
     p.wait(timeout=30)
     killed = [f for f in files(out) if f.endswith(".partial")]
