@@ -52,9 +52,10 @@ aug_add_cli_test(apps_trim_help EXIT 0 STDOUT "--glide-angle.*--speed"
 # --- aug_sim: the scenario reader (unit tests) and the command line (end to end) ------------------
 if(TARGET aug_sim)
   find_package(tomlplusplus REQUIRED)
+  # ../support/run_scenario.cpp: the simulation compiled once per executable (its header says why).
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp test_scenario_world.cpp test_mission.cpp
-                     LIBS tomlplusplus::tomlplusplus aug::cvode)
-  aug_add_catch_test(aug_tests_reliability test_reliability.cpp
+                     ../support/run_scenario.cpp LIBS tomlplusplus::tomlplusplus aug::cvode)
+  aug_add_catch_test(aug_tests_reliability test_reliability.cpp ../support/run_scenario.cpp
                      LIBS tomlplusplus::tomlplusplus aug::cvode)
 
   set(sim $<TARGET_FILE:aug_sim>)

@@ -16,6 +16,7 @@
 
 #include "../../apps/csv_writer.hpp"
 #include "../../apps/scenario_file.hpp"
+#include "../support/run_scenario.hpp"
 #include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
 
@@ -400,7 +401,7 @@ TEST_CASE("reliability: extreme values of every numeric key: refused naming a ke
       if (sc.loop.duration / sc.loop.sample_time > 20000 || sc.loop.rk4_substeps > 10) continue;
       for (const auto& name : sc.controller_names()) {
         bool finite = true;
-        const auto out = aug::sim::run(sc, name, [&](const aug::sim::TraceRow& r) {
+        const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
           for (const auto& c : aug::sim::Columns<aug::sim::TraceRow>::list)
             finite = finite && std::isfinite(c.get(r));
         });

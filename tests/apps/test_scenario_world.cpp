@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../../apps/scenario_file.hpp"
+#include "../support/run_scenario.hpp"
 #include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
 
@@ -150,10 +151,10 @@ struct Flight {
 Flight fly(const std::string& scenario, const std::string& controller = "stw") {
   Flight f;
   long k = 0;
-  f.out = aug::sim::run(read_scenario_file(kShipped / (scenario + ".toml")), controller,
-                        [&](const aug::sim::TraceRow& r) {
-                          if (k++ % 100 == 0) f.rows.push_back(r);
-                        });
+  f.out = aug::test::run_scenario(read_scenario_file(kShipped / (scenario + ".toml")), controller,
+                                  [&](const aug::sim::TraceRow& r) {
+                                    if (k++ % 100 == 0) f.rows.push_back(r);
+                                  });
   return f;
 }
 }  // namespace
