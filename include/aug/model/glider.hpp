@@ -209,10 +209,14 @@ class GliderModel {
 
   /// dx/dt for input u = [w1, u_b]; allocation-free. `water`: the water's velocity in body axes
   /// (the hydrodynamics see v - water; the kinematics x_dot, z_dot are over ground).
-  State derivative(Scalar /*t*/, const State& x, const Input& u,
+  State derivative(Scalar t, const State& x, const Input& u,
                    const WaterVelocity<Scalar>& water = {}) const noexcept {
     // One flow() per evaluation: the forces and the kinematics share sin/cos(theta).
-    const Flow<Scalar> fl = flow(x, water);
+    return derivative(t, x, u, water, flow(x, water));
+  }
+  /// The same with the state's flow() already computed (fl = flow(x, water)).
+  State derivative(Scalar /*t*/, const State& x, const Input& u, const WaterVelocity<Scalar>& water,
+                   const Flow<Scalar>& fl) const noexcept {
     const Accelerations<Scalar> acc = accelerations(x, u[input::w1], body_forces(x, water, fl));
     const Scalar v1 = x[state::v1], v3 = x[state::v3];
     State dx;
