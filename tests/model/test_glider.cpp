@@ -130,6 +130,52 @@ TEST_CASE("flow(): one state's trigonometry, shared by the forces and the kinema
   CHECK((rest.V == 0 && rest.alpha == 0 && rest.sa == 0 && rest.ca == 1));
 }
 
+TEST_CASE("flow_near(): a nearby state's flow without libm, within a few ulp", "[model]") {
+  // The RK4 stages of a sample are within omega dt of its state: their sin/cos(theta) and alpha
+  // follow from the sample's by angle addition and the velocity's turn (GliderModel::flow_near).
+  aug::test::RandomStates rnd;
+  // Distance in ulps of the largest magnitude of the two and the anchor's value c: an angle that
+  // crosses zero (an update alpha0 + turn) keeps the anchor's absolute rounding.
+  const auto ulps = [](double a, double b, double c) {
+    const double scale = std::max({std::abs(a), std::abs(b), std::abs(c)});
+    return a == b ? 0.0 : std::abs(a - b) / (std::nextafter(scale, 2 * scale + 1) - scale);
+  };
+  double worst_trig = 0, worst_alpha = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const GliderState<double> x0 = rnd.state();
+    const auto f0 = GliderModel<double>::flow(x0);
+    // At the anchor itself: the anchor's flow, bit for bit.
+    const auto same = GliderModel<double>::flow_near(x0[st::theta], f0, x0);
+    CHECK((same.st == f0.st && same.ct == f0.ct && same.alpha == f0.alpha && same.V == f0.V &&
+           same.sa == f0.sa && same.ca == f0.ca));
+    // An RK4 stage away (dt = 1 ms and up to 10 times that: |d theta| <= 5 mrad, near the limit).
+    GliderState<double> x = x0;
+    const double h = rnd.uniform(0, 1e-3) * (k % 4 == 0 ? 10 : 1);
+    x[st::theta] += h * x0[st::omega2];
+    x[st::v1] += h * rnd.uniform(-0.5, 0.5);
+    x[st::v3] += h * rnd.uniform(-0.5, 0.5);
+    const auto f = GliderModel<double>::flow_near(x0[st::theta], f0, x);
+    const auto exact = GliderModel<double>::flow(x);
+    worst_trig = std::max({worst_trig, ulps(f.st, std::sin(x[st::theta]), f0.st),
+                           ulps(f.ct, std::cos(x[st::theta]), f0.ct)});
+    worst_alpha = std::max(worst_alpha, ulps(f.alpha, exact.alpha, f0.alpha));
+    CHECK((f.u1 == exact.u1 && f.u3 == exact.u3 && f.V2 == exact.V2 && f.V == exact.V));
+  }
+  CHECK(worst_trig <= 4);  // measured 3 over 200,000 states (libm's own: within 1 ulp)
+  CHECK(worst_alpha <= 4);
+  // Far from the anchor (a large step, a reversed flow), flow_near is flow.
+  const GliderState<double> x0 = rnd.state();
+  const auto f0 = GliderModel<double>::flow(x0);
+  GliderState<double> far = x0;
+  far[st::theta] += 0.1;
+  const auto a = GliderModel<double>::flow_near(x0[st::theta], f0, far);
+  CHECK((a.st == std::sin(far[st::theta]) && a.alpha == GliderModel<double>::flow(far).alpha));
+  GliderState<double> back = x0;
+  back[st::v1] = -x0[st::v1];
+  CHECK(GliderModel<double>::flow_near(x0[st::theta], f0, back).alpha ==
+        std::atan2(back[st::v3], back[st::v1]));
+}
+
 TEST_CASE("rotational damping opposes omega2", "[model]") {
   const GliderModel<double> m;
   auto x = aug::compute_trim(m.parameters(), -25 * kDeg, 0.3).value().state();

@@ -105,6 +105,40 @@ class GliderModel {
     return f;
   }
 
+  /// flow(x) in still water from the flow f0 = flow(x0) of a nearby state x0 with pitch theta0,
+  /// without libm: sin/cos(theta) by angle addition from x0's, alpha as x0's plus the angle between
+  /// the two velocities. For an RK4 stage within a sample of x0 (|theta - theta0| ~ omega dt,
+  /// the velocity's turn ~ |v_dot| dt / V): then the series below are exact to double precision
+  /// and the result is within 3 ulp of flow(x) (ulps of the larger of the two values and x0's:
+  /// an angle crossing zero keeps x0's absolute rounding; tests/model); farther away it is flow(x).
+  static Flow<Scalar> flow_near(Scalar theta0, const Flow<Scalar>& f0, const State& x) noexcept {
+    constexpr Scalar near = Scalar(1e-3);  // [rad]: the next series terms are < 1e-21 relative
+    const Scalar d = x[state::theta] - theta0;
+    const Scalar u1 = x[state::v1], u3 = x[state::v3];
+    // The turn of the velocity: atan2(cross, dot) with cross from the (exact) differences, so
+    // that it carries no cancellation error.
+    const Scalar cross = f0.u1 * (u3 - f0.u3) - f0.u3 * (u1 - f0.u1);
+    const Scalar dot = f0.u1 * u1 + f0.u3 * u3;
+    if (!(std::abs(d) <= near) || !(dot > Scalar(0)) || !(std::abs(cross) <= near * dot) ||
+        !(std::abs(f0.alpha) < Scalar(3)))  // alpha + turn stays within (-pi, pi]
+      return flow(x);
+    const Scalar d2 = d * d;
+    const Scalar sd = d + d * d2 * (Scalar(-1) / Scalar(6) + d2 / Scalar(120));
+    const Scalar cd = Scalar(1) - d2 * (Scalar(0.5) - d2 / Scalar(24));
+    const Scalar e = cross / dot, e2 = e * e;
+    Flow<Scalar> f;
+    f.st = f0.st * cd + f0.ct * sd;
+    f.ct = f0.ct * cd - f0.st * sd;
+    f.u1 = u1;
+    f.u3 = u3;
+    f.V2 = u1 * u1 + u3 * u3;
+    f.alpha = f0.alpha + (e + e * e2 * (Scalar(-1) / Scalar(3) + e2 / Scalar(5)));
+    f.V = std::sqrt(f.V2);
+    f.sa = f.V > Scalar(0) ? u3 / f.V : Scalar(0);
+    f.ca = f.V > Scalar(0) ? u1 / f.V : Scalar(1);
+    return f;
+  }
+
   /// X1, X3, Y of docs/model.md: gravity, hydrodynamics and the Coriolis-like terms.
   /// `water`: the water's velocity in body axes; lift, drag, the hydrodynamic moment and the
   /// added-mass terms act on the velocity through the water (docs/model.md, "Ocean"). Zero

@@ -4,7 +4,6 @@
 // and the envelope of the model's valid region. One TraceRow per control sample.
 
 #include <cstddef>
-#include <limits>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -161,16 +160,15 @@ class GliderPlant {
     return model_at(t, x).derivative(t, x, ud, w, flow(t, x, w));
   }
 
-  /// GliderModel::flow of x in the water at (t, x). The trace row of a sample and the first
-  /// integrator stage after it evaluate the same state: in water that does not move (the flow
-  /// then depends on theta, v1 and v3 only) the row's flow is kept and reused, bit for bit.
+  /// GliderModel::flow of x in the water at (t, x). The integrator's stages of a sample are near
+  /// the sample's state, whose flow the trace row computed: in water that does not move (the flow
+  /// then depends on theta, v1 and v3 only) theirs follows from it without libm
+  /// (GliderModel::flow_near, within 3 ulp; exact at the row's state itself).
   Flow<double> flow(double t, const State& x) const noexcept { return flow(t, x, water(t, x)); }
   Flow<double> flow(double /*t*/, const State& x, const WaterVelocity<double>& w) const noexcept {
     if (ocean_moving_) return GliderModel<double>::flow(x, w);
-    if (x[state::theta] == row_flow_.theta && x[state::v1] == row_flow_.v1 &&
-        x[state::v3] == row_flow_.v3)
-      return row_flow_.flow;
-    return GliderModel<double>::flow(x);
+    if (!row_flow_valid_) return GliderModel<double>::flow(x);
+    return GliderModel<double>::flow_near(row_theta_, row_flow_, x);
   }
 
   /// The plant's model with the displaced-fluid mass of the ocean at (t, z) (Ocean::m_df).
@@ -221,8 +219,12 @@ class GliderPlant {
     if (ocean_active_) at_depth.emplace(model_at(t, x));
     const GliderModel<double>& model = at_depth ? *at_depth : model_;
     // alpha, xi, V through the water, and sin/cos(theta) for z_dot: one flow() evaluation.
-    const Flow<double> fl = flow(t, x);
-    if (!ocean_moving_) row_flow_ = {x[state::theta], x[state::v1], x[state::v3], fl};
+    const Flow<double> fl = GliderModel<double>::flow(x, water(t, x));  // libm: the stages' anchor
+    if (!ocean_moving_) {
+      row_theta_ = x[state::theta];
+      row_flow_ = fl;
+      row_flow_valid_ = true;
+    }
     r.m_em = model.m_em(x);
     r.alpha = fl.alpha;
     r.xi = x[state::theta] - fl.alpha;  // GliderModel::xi without a second atan2
@@ -268,12 +270,10 @@ class GliderPlant {
   ServoActuators servo_{};
   Input applied_ = Input::Zero();
   std::size_t next_event_ = 0;
-  // The flow of the last row's state, kept for the derivative at it (still or density-only water).
-  struct RowFlow {
-    double theta = std::numeric_limits<double>::quiet_NaN(), v1 = 0, v3 = 0;
-    Flow<double> flow{};
-  };
-  mutable RowFlow row_flow_{};
+  // The last row's state (its pitch) and flow, the anchor of flow() (still or density-only water).
+  mutable double row_theta_ = 0;
+  mutable Flow<double> row_flow_{};
+  mutable bool row_flow_valid_ = false;
   double t_ = 0;
   // The world's per-sample switches, read once (the world is fixed for the plant's life).
   bool ocean_active_ = false;
