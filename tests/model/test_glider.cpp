@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "aug/model/flow_anchor.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/trim.hpp"
 #include "random_states.hpp"
@@ -113,8 +114,6 @@ TEST_CASE("flow(): one state's trigonometry, shared by the forces and the kinema
     CHECK(fl.ct == std::cos(th));
     CHECK(fl.alpha == std::atan2(u3, u1));
     CHECK(fl.V == Approx(std::hypot(u1, u3)).epsilon(1e-15));
-    CHECK(fl.sa == Approx(std::sin(fl.alpha)).epsilon(1e-14));
-    CHECK(fl.ca == Approx(std::cos(fl.alpha)).epsilon(1e-14));
     const auto f = m.body_forces(x, w), g = m.body_forces(x, w, fl);
     CHECK((f.X1 == g.X1 && f.X3 == g.X3 && f.Y == g.Y));
     const double w1 = rnd.uniform(-2, 2);
@@ -127,12 +126,13 @@ TEST_CASE("flow(): one state's trigonometry, shared by the forces and the kinema
   }
   // At rest the flow angle is zero and the forces finite.
   const auto rest = GliderModel<double>::flow(GliderState<double>::Zero());
-  CHECK((rest.V == 0 && rest.alpha == 0 && rest.sa == 0 && rest.ca == 1));
+  CHECK((rest.V == 0 && rest.alpha == 0));
 }
 
-TEST_CASE("flow_near(): a nearby state's flow without libm, within a few ulp", "[model]") {
-  // The RK4 stages of a sample are within omega dt of its state: their sin/cos(theta) and alpha
-  // follow from the sample's by angle addition and the velocity's turn (GliderModel::flow_near).
+TEST_CASE("flow_near() and FlowAnchor: nearby states' flow without libm, within 3 ulp", "[model]") {
+  // An RK4 stage, or the next few samples, are within omega dt of a state: their sin/cos(theta)
+  // and alpha follow from its flow by angle addition and the velocity's turn.
+  using Model = GliderModel<double>;
   aug::test::RandomStates rnd;
   // Distance in ulps of the largest magnitude of the two and the anchor's value c: an angle that
   // crosses zero (an update alpha0 + turn) keeps the anchor's absolute rounding.
@@ -141,39 +141,64 @@ TEST_CASE("flow_near(): a nearby state's flow without libm, within a few ulp", "
     return a == b ? 0.0 : std::abs(a - b) / (std::nextafter(scale, 2 * scale + 1) - scale);
   };
   double worst_trig = 0, worst_alpha = 0;
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < 20000; ++k) {
     const GliderState<double> x0 = rnd.state();
-    const auto f0 = GliderModel<double>::flow(x0);
-    // At the anchor itself: the anchor's flow, bit for bit.
-    const auto same = GliderModel<double>::flow_near(x0[st::theta], f0, x0);
-    CHECK((same.st == f0.st && same.ct == f0.ct && same.alpha == f0.alpha && same.V == f0.V &&
-           same.sa == f0.sa && same.ca == f0.ca));
-    // An RK4 stage away (dt = 1 ms and up to 10 times that: |d theta| <= 5 mrad, near the limit).
+    const auto f0 = Model::flow(x0);
+    aug::Flow<double> same{};  // at the anchor itself: the anchor's flow, bit for bit
+    REQUIRE(Model::flow_near(x0[st::theta], f0, x0, same));
+    CHECK((same.st == f0.st && same.ct == f0.ct && same.alpha == f0.alpha && same.V == f0.V));
+    // An RK4 stage away (1 ms, and up to 10 times that: |d theta| <= 5 mrad, past the 1 mrad
+    // reach).
     GliderState<double> x = x0;
     const double h = rnd.uniform(0, 1e-3) * (k % 4 == 0 ? 10 : 1);
     x[st::theta] += h * x0[st::omega2];
     x[st::v1] += h * rnd.uniform(-0.5, 0.5);
     x[st::v3] += h * rnd.uniform(-0.5, 0.5);
-    const auto f = GliderModel<double>::flow_near(x0[st::theta], f0, x);
-    const auto exact = GliderModel<double>::flow(x);
-    worst_trig = std::max({worst_trig, ulps(f.st, std::sin(x[st::theta]), f0.st),
-                           ulps(f.ct, std::cos(x[st::theta]), f0.ct)});
+    aug::Flow<double> f{};
+    const auto exact = Model::flow(x);
+    if (!Model::flow_near(x0[st::theta], f0, x, f)) {
+      // Refused only when it is far: the pitch or the velocity's direction moved by > 1 mrad.
+      CHECK(std::max(std::abs(x[st::theta] - x0[st::theta]), std::abs(exact.alpha - f0.alpha)) >
+            0.99e-3);
+      continue;
+    }
+    worst_trig = std::max({worst_trig, ulps(f.st, exact.st, f0.st), ulps(f.ct, exact.ct, f0.ct)});
     worst_alpha = std::max(worst_alpha, ulps(f.alpha, exact.alpha, f0.alpha));
     CHECK((f.u1 == exact.u1 && f.u3 == exact.u3 && f.V2 == exact.V2 && f.V == exact.V));
   }
-  CHECK(worst_trig <= 4);  // measured 3 over 200,000 states (libm's own: within 1 ulp)
-  CHECK(worst_alpha <= 4);
-  // Far from the anchor (a large step, a reversed flow), flow_near is flow.
+  CHECK(worst_trig <= 3);  // measured 3 over 200,000 states (libm's own: within 1 ulp)
+  CHECK(worst_alpha <= 3);
+  // Refused: too large a pitch change, a reversed flow.
   const GliderState<double> x0 = rnd.state();
-  const auto f0 = GliderModel<double>::flow(x0);
+  const auto f0 = Model::flow(x0);
+  aug::Flow<double> out{};
   GliderState<double> far = x0;
-  far[st::theta] += 0.1;
-  const auto a = GliderModel<double>::flow_near(x0[st::theta], f0, far);
-  CHECK((a.st == std::sin(far[st::theta]) && a.alpha == GliderModel<double>::flow(far).alpha));
+  far[st::theta] += 2e-3;
+  CHECK_FALSE(Model::flow_near(x0[st::theta], f0, far, out));
   GliderState<double> back = x0;
   back[st::v1] = -x0[st::v1];
-  CHECK(GliderModel<double>::flow_near(x0[st::theta], f0, back).alpha ==
-        std::atan2(back[st::v3], back[st::v1]));
+  CHECK_FALSE(Model::flow_near(x0[st::theta], f0, back, out));
+
+  // FlowAnchor over a trajectory: within 3 ulp throughout (every value one step from libm's),
+  // and a jump is libm's own value (it becomes the anchor).
+  aug::FlowAnchor<double> anchor;
+  GliderState<double> x = x0;
+  double worst = 0;
+  for (int k = 0; k < 5000; ++k) {
+    x[st::theta] += 1e-4 * std::sin(1e-3 * k);
+    x[st::v1] += 1e-6;
+    x[st::v3] -= 1e-6;
+    const auto a = anchor.flow(x), e = Model::flow(x);
+    worst = std::max({worst, ulps(a.st, e.st, 1.0), ulps(a.ct, e.ct, 1.0),
+                      ulps(a.alpha, e.alpha, std::abs(a.alpha) + 1e-3)});
+  }
+  CHECK(worst <= 3);
+  x[st::theta] += 0.1;
+  const auto jump = anchor.flow(x), e = Model::flow(x);
+  CHECK((jump.st == e.st && jump.ct == e.ct && jump.alpha == e.alpha));
+  anchor.reset();
+  x[st::theta] += 1e-5;
+  CHECK(anchor.flow(x).alpha == Model::flow(x).alpha);  // reset: libm again
 }
 
 TEST_CASE("rotational damping opposes omega2", "[model]") {

@@ -39,6 +39,7 @@
 #include "aug/control/control_sample.hpp"
 #include "aug/control/disturbance_bound_model.hpp"
 #include "aug/control/pitch_controller.hpp"
+#include "aug/model/flow_anchor.hpp"
 #include "aug/model/pitch_sensitivity.hpp"
 
 namespace aug::control {
@@ -160,7 +161,7 @@ class CascadeController {
     Scalar v_inner{}, u_b = last_u_[input::u_b];
     if (outer_sample) {
       Outer o;
-      outer_equivalent(x, ref.pitch, o);
+      outer_equivalent(x, ref.pitch, o, anchor_.flow(x));
       Scalar v_outer{};
       if (!outer_.step(o.s1 - xi_, dt_outer, outer_limits(o), v_outer)) return hold(out);
       held_outer_ = o;
@@ -222,7 +223,7 @@ class CascadeController {
       return out;
     }
     Outer o;
-    outer_equivalent(x, ref.pitch, o);
+    outer_equivalent(x, ref.pitch, o, GliderModel<Scalar>::flow(x));
     const Derivative<Scalar> dv = outer_.evaluate(o.s1 - y[5], y[0], outer_limits(o));
     const Scalar r_c = o.r_command(dv.v);
     const FilterState<Scalar> fs{y[3], y[4]};
@@ -294,6 +295,7 @@ class CascadeController {
     inner_.reset();
     buoyancy_.reset();
     filter_state_ = {};
+    anchor_.reset();
     xi_ = Scalar(0);
     started_ = false;
     fault_ = false;
@@ -320,13 +322,14 @@ class CascadeController {
     Scalar s_r{}, u_eq{};
   };
 
-  void outer_equivalent(const State& x, const PitchReference<Scalar>& ref,
-                        Outer& o) const noexcept {
+  // fl: x's flow (GliderModel::flow; the sampled form's FlowAnchor, within 3 ulp of it).
+  void outer_equivalent(const State& x, const PitchReference<Scalar>& ref, Outer& o,
+                        const Flow<Scalar>& fl) const noexcept {
     const Scalar e1_dot = x[state::omega2] - ref.theta_d_dot;
     o.s1 = p_.c1 * (x[state::theta] - ref.theta_d) + e1_dot;
     o.r_p1 = x[state::r_p1];
     // omega2_dot, D = d omega2_dot / d r_p1 and g1 in closed form, one body_forces() evaluation.
-    const PitchSensitivity<Scalar> ps = pitch_sensitivity(model_, x);
+    const PitchSensitivity<Scalar> ps = pitch_sensitivity(model_, x, fl);
     o.D = ps.D;
     o.q = ps.omega2_dot + p_.c1 * e1_dot - ref.theta_d_ddot;
     o.g1 = ps.g1;
@@ -417,6 +420,8 @@ class CascadeController {
   CommandFilter<Scalar> filter_{};
   BuoyancyController<Scalar> buoyancy_{};
   FilterState<Scalar> filter_state_{};
+  // The flow of the measured states, successive samples near one another: libm now and then.
+  FlowAnchor<Scalar> anchor_{};
   Scalar xi_{};
   GliderInput<Scalar> last_u_ = GliderInput<Scalar>::Zero();
   Scalar last_r_c_{};

@@ -44,7 +44,6 @@ struct Flow {
   Scalar u1, u3;  ///< velocity through the water, body axes [m/s]
   Scalar V2, V;   ///< its square and the speed through the water [m^2/s^2, m/s]
   Scalar alpha;   ///< angle of attack atan2(u3, u1) [rad]
-  Scalar sa, ca;  ///< sin, cos of alpha (u3 / V, u1 / V; 0 and 1 at rest)
 };
 
 /// Generalised forces of the equations of motion before the inertia coupling (docs/model.md).
@@ -99,19 +98,18 @@ class GliderModel {
     f.V2 = f.u1 * f.u1 + f.u3 * f.u3;
     f.alpha = std::atan2(f.u3, f.u1);
     f.V = std::sqrt(f.V2);
-    // sin/cos(alpha) straight from the velocity (alpha = atan2(u3, u1)); alpha = 0 at rest.
-    f.sa = f.V > Scalar(0) ? f.u3 / f.V : Scalar(0);
-    f.ca = f.V > Scalar(0) ? f.u1 / f.V : Scalar(1);
     return f;
   }
 
-  /// flow(x) in still water from the flow f0 = flow(x0) of a nearby state x0 with pitch theta0,
-  /// without libm: sin/cos(theta) by angle addition from x0's, alpha as x0's plus the angle between
-  /// the two velocities. For an RK4 stage within a sample of x0 (|theta - theta0| ~ omega dt,
-  /// the velocity's turn ~ |v_dot| dt / V): then the series below are exact to double precision
-  /// and the result is within 3 ulp of flow(x) (ulps of the larger of the two values and x0's:
-  /// an angle crossing zero keeps x0's absolute rounding; tests/model); farther away it is flow(x).
-  static Flow<Scalar> flow_near(Scalar theta0, const Flow<Scalar>& f0, const State& x) noexcept {
+  /// flow(x) in still water into `out` from the flow f0 = flow(x0) of a nearby state x0 with
+  /// pitch theta0, without libm: sin/cos(theta) by angle addition from x0's, alpha as x0's plus
+  /// the angle between the two velocities. Near means |theta - theta0| <= 1e-3 rad and a velocity
+  /// turn <= 1e-3 rad (an RK4 stage or a few samples of x0 in gliding flight): there the series
+  /// below are exact to double precision and `out` is within 3 ulp of flow(x) (ulps of the larger
+  /// of the two values and x0's: an angle crossing zero keeps x0's absolute rounding;
+  /// tests/model). Returns false, `out` unchanged, when x is not near x0 (use flow(x)).
+  static bool flow_near(Scalar theta0, const Flow<Scalar>& f0, const State& x,
+                        Flow<Scalar>& out) noexcept {
     constexpr Scalar near = Scalar(1e-3);  // [rad]: the next series terms are < 1e-21 relative
     const Scalar d = x[state::theta] - theta0;
     const Scalar u1 = x[state::v1], u3 = x[state::v3];
@@ -121,22 +119,19 @@ class GliderModel {
     const Scalar dot = f0.u1 * u1 + f0.u3 * u3;
     if (!(std::abs(d) <= near) || !(dot > Scalar(0)) || !(std::abs(cross) <= near * dot) ||
         !(std::abs(f0.alpha) < Scalar(3)))  // alpha + turn stays within (-pi, pi]
-      return flow(x);
+      return false;
     const Scalar d2 = d * d;
     const Scalar sd = d + d * d2 * (Scalar(-1) / Scalar(6) + d2 / Scalar(120));
     const Scalar cd = Scalar(1) - d2 * (Scalar(0.5) - d2 / Scalar(24));
     const Scalar e = cross / dot, e2 = e * e;
-    Flow<Scalar> f;
-    f.st = f0.st * cd + f0.ct * sd;
-    f.ct = f0.ct * cd - f0.st * sd;
-    f.u1 = u1;
-    f.u3 = u3;
-    f.V2 = u1 * u1 + u3 * u3;
-    f.alpha = f0.alpha + (e + e * e2 * (Scalar(-1) / Scalar(3) + e2 / Scalar(5)));
-    f.V = std::sqrt(f.V2);
-    f.sa = f.V > Scalar(0) ? u3 / f.V : Scalar(0);
-    f.ca = f.V > Scalar(0) ? u1 / f.V : Scalar(1);
-    return f;
+    out.st = f0.st * cd + f0.ct * sd;
+    out.ct = f0.ct * cd - f0.st * sd;
+    out.u1 = u1;
+    out.u3 = u3;
+    out.V2 = u1 * u1 + u3 * u3;
+    out.alpha = f0.alpha + (e + e * e2 * (Scalar(-1) / Scalar(3) + e2 / Scalar(5)));
+    out.V = std::sqrt(out.V2);
+    return true;
   }
 
   /// X1, X3, Y of docs/model.md: gravity, hydrodynamics and the Coriolis-like terms.
@@ -157,19 +152,21 @@ class GliderModel {
     const Scalar mass1 = m1(x), mass3 = m3(x), m_em0 = m_em(x);
     const auto& h = p_.hydro;
 
-    const Scalar u1 = fl.u1, u3 = fl.u3, V2 = fl.V2, a = fl.alpha;  // through the water
-    const Scalar L = (h.K_L0 + h.K_L * a) * V2;
-    const Scalar D = (h.K_D0 + h.K_D * a * a) * V2;
+    const Scalar u1 = fl.u1, u3 = fl.u3, V = fl.V, a = fl.alpha;  // through the water
+    // Lift L = C_L V^2 across and drag D = C_D V^2 against the flow, in body axes with
+    // sin/cos(alpha) = u3 / V, u1 / V: L sin(alpha) - D cos(alpha) = V (C_L u3 - C_D u1) along x,
+    // -L cos(alpha) - D sin(alpha) = -V (C_L u1 + C_D u3) along z (no division; zero at rest).
+    const Scalar C_L = h.K_L0 + h.K_L * a, C_D = h.K_D0 + h.K_D * a * a;
     const Scalar M_DL2 =
-        (h.K_M0 + h.K_M * a) * V2 + h.K_q1 * omega2 + h.K_q2 * omega2 * std::abs(omega2);
+        (h.K_M0 + h.K_M * a) * fl.V2 + h.K_q1 * omega2 + h.K_q2 * omega2 * std::abs(omega2);
 
     // Moving-mass momentum (the paper's Eq. 16 misses r_p1_dot and the r_p3 omega2 term).
     const Scalar P_p1 = m_p * (v1 + r_p1_dot + r_p3 * omega2);
     const Scalar P_p3 = m_p * (v3 - r_p1 * omega2);
-    const Scalar sa = fl.sa, ca = fl.ca, st = fl.st, ct = fl.ct;
+    const Scalar st = fl.st, ct = fl.ct;
     BodyForces<Scalar> f;
-    f.X1 = -mass3 * v3 * omega2 - P_p3 * omega2 - m_em0 * g * st + L * sa - D * ca;
-    f.X3 = mass1 * v1 * omega2 + P_p1 * omega2 + m_em0 * g * ct - L * ca - D * sa;
+    f.X1 = -mass3 * v3 * omega2 - P_p3 * omega2 - m_em0 * g * st + V * (C_L * u3 - C_D * u1);
+    f.X3 = mass1 * v1 * omega2 + P_p1 * omega2 + m_em0 * g * ct - V * (C_L * u1 + C_D * u3);
     f.Y = (mass3 - mass1) * v1 * v3 - (r_p1 * P_p1 + r_p3 * P_p3) * omega2 -
           m_p * g * (r_p1 * ct + r_p3 * st) + M_DL2;
     // The ballast's weight at r_b forward of the centre of buoyancy (Graver's model; its inertia,
@@ -210,20 +207,17 @@ class GliderModel {
     const Scalar M1 = mp + mass1, M3 = mp + mass3;  // total translational inertia per axis
     const Scalar c = r1_dot * omega2;
 
+    // Cramer's rule on the 3x3 inertia system (docs/model.md), its cofactors factored:
+    // P1, P3 the moving mass's first moments, B1, B3 the cofactors' shared parts, and the forces
+    // as they enter with the mass's acceleration w1 and the rail's Coriolis term c.
     const Scalar a = determinant(x);
+    const Scalar P1 = mp * r1, P3 = mp * r3;
+    const Scalar B1 = J2 * M1 + P3 * mass1 * r3, B3 = J2 * M3 + P1 * mass3 * r1;
+    const Scalar Q1 = f.X1 + mass1 * w1, Q3 = f.X3 - mass3 * c;
     Accelerations<Scalar> acc;
-    acc.omega2_dot = (M1 * M3 * f.Y - mp * mass3 * M1 * r1 * c - mp * M3 * r3 * f.X1 +
-                      mp * M1 * r1 * f.X3 - mp * mass1 * M3 * r3 * w1) /
-                     a;
-    acc.v1_dot = (-mp * M3 * r3 * f.Y + mp * mp * mass3 * r1 * r3 * c +
-                  (J2 * M3 + mp * mass3 * r1 * r1 + mp * M3 * r3 * r3) * f.X1 -
-                  mp * mp * r1 * r3 * f.X3 - mp * (J2 * M3 + mp * mass3 * r1 * r1) * w1) /
-                 a;
-    acc.v3_dot =
-        (mp * M1 * r1 * f.Y + mp * (J2 * M1 + mp * mass1 * r3 * r3) * c - mp * mp * r1 * r3 * f.X1 +
-         (J2 * M1 + mp * M1 * r1 * r1 + mp * mass1 * r3 * r3) * f.X3 -
-         mp * mp * mass1 * r1 * r3 * w1) /
-        a;
+    acc.omega2_dot = (M1 * (M3 * f.Y + P1 * Q3) - P3 * M3 * Q1) / a;
+    acc.v1_dot = (B3 * (f.X1 - mp * w1) + P3 * (M3 * (r3 * f.X1 - f.Y) - P1 * Q3)) / a;
+    acc.v3_dot = (B1 * (f.X3 + mp * c) + P1 * (M1 * (f.Y + r1 * f.X3) - P3 * Q1)) / a;
     return acc;
   }
 

@@ -4,7 +4,7 @@
 // in closed form (docs/cascade.md "D in closed form"): the cascade's outer loop needs both every
 // sample, and a central difference cost three accelerations() calls.
 //
-// omega2_dot(w1 = 0) = N / a with (GliderModel::accelerations)
+// omega2_dot(w1 = 0) = N / a with (GliderModel::accelerations; there factored)
 //   N = M1 M3 Y - m_p m3 M1 r_p1 c - m_p M3 r_p3 X1 + m_p M1 r_p1 X3,  c = r_p1_dot omega2,
 //   a = J2 M1 M3 + m_p m3 M1 r_p1^2 + m_p m1 M3 r_p3^2.
 // m1, m3, M1, M3, c and X3 do not depend on r_p1; X1 and Y do through P_p3 = m_p (v3 - r_p1 omega2)
@@ -25,12 +25,13 @@ struct PitchSensitivity {
   Scalar g1;          ///< input gain of w1: omega2_dot = f1 - g1 w1 (GliderModel::pitch_split)
 };
 
-/// omega2_dot(w1 = 0), D and g1 at x in still water, from one body_forces() evaluation.
+/// omega2_dot(w1 = 0), D and g1 at x in still water, from one body_forces() evaluation;
+/// fl = GliderModel::flow(x) (or a FlowAnchor's).
 template <class Scalar>
 PitchSensitivity<Scalar> pitch_sensitivity(const GliderModel<Scalar>& model,
-                                           const GliderState<Scalar>& x) noexcept {
+                                           const GliderState<Scalar>& x,
+                                           const Flow<Scalar>& fl) noexcept {
   const auto& p = model.parameters();
-  const Flow<Scalar> fl = model.flow(x);  // cos(theta) below is the forces' own
   const BodyForces<Scalar> f = model.body_forces(x, {}, fl);
   const Scalar omega2 = x[state::omega2];
   const Scalar r1 = x[state::r_p1], r1_dot = x[state::r_p1_dot];
@@ -41,8 +42,8 @@ PitchSensitivity<Scalar> pitch_sensitivity(const GliderModel<Scalar>& model,
   const Scalar a = model.determinant(x);
 
   // The same numerator as GliderModel::accelerations at w1 = 0 (tests pin the equality).
-  const Scalar N =
-      M1 * M3 * f.Y - mp * mass3 * M1 * r1 * c - mp * M3 * r3 * f.X1 + mp * M1 * r1 * f.X3;
+  const Scalar P1 = mp * r1, P3 = mp * r3;
+  const Scalar N = M1 * (M3 * f.Y + P1 * (f.X3 - mass3 * c)) - P3 * M3 * f.X1;
   const Scalar omega2_dot = N / a;
 
   const Scalar P_p1 = mp * (x[state::v1] + r1_dot + r3 * omega2);
@@ -53,6 +54,13 @@ PitchSensitivity<Scalar> pitch_sensitivity(const GliderModel<Scalar>& model,
   const Scalar da = Scalar(2) * mp * mass3 * M1 * r1;
   const Scalar g1 = mp * mass1 * M3 * r3 / a;
   return {omega2_dot, (dN - omega2_dot * da) / a, g1};
+}
+
+/// The same with x's flow computed here.
+template <class Scalar>
+PitchSensitivity<Scalar> pitch_sensitivity(const GliderModel<Scalar>& model,
+                                           const GliderState<Scalar>& x) noexcept {
+  return pitch_sensitivity(model, x, GliderModel<Scalar>::flow(x));
 }
 
 }  // namespace aug

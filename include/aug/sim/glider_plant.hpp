@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "aug/control/single_loop_controller.hpp"
+#include "aug/model/flow_anchor.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/sim/actuators.hpp"
 #include "aug/sim/closed_loop.hpp"
@@ -160,15 +161,13 @@ class GliderPlant {
     return model_at(t, x).derivative(t, x, ud, w, flow(t, x, w));
   }
 
-  /// GliderModel::flow of x in the water at (t, x). The integrator's stages of a sample are near
-  /// the sample's state, whose flow the trace row computed: in water that does not move (the flow
-  /// then depends on theta, v1 and v3 only) theirs follows from it without libm
-  /// (GliderModel::flow_near, within 3 ulp; exact at the row's state itself).
+  /// GliderModel::flow of x in the water at (t, x). The trace row of each sample and the
+  /// integrator's stages are near one another: in water that does not move (the flow then
+  /// depends on theta, v1 and v3 only) they share a FlowAnchor (libm now and then, within 3 ulp).
   Flow<double> flow(double t, const State& x) const noexcept { return flow(t, x, water(t, x)); }
   Flow<double> flow(double /*t*/, const State& x, const WaterVelocity<double>& w) const noexcept {
     if (ocean_moving_) return GliderModel<double>::flow(x, w);
-    if (!row_flow_valid_) return GliderModel<double>::flow(x);
-    return GliderModel<double>::flow_near(row_theta_, row_flow_, x);
+    return anchor_.flow(x);
   }
 
   /// The plant's model with the displaced-fluid mass of the ocean at (t, z) (Ocean::m_df).
@@ -219,12 +218,7 @@ class GliderPlant {
     if (ocean_active_) at_depth.emplace(model_at(t, x));
     const GliderModel<double>& model = at_depth ? *at_depth : model_;
     // alpha, xi, V through the water, and sin/cos(theta) for z_dot: one flow() evaluation.
-    const Flow<double> fl = GliderModel<double>::flow(x, water(t, x));  // libm: the stages' anchor
-    if (!ocean_moving_) {
-      row_theta_ = x[state::theta];
-      row_flow_ = fl;
-      row_flow_valid_ = true;
-    }
+    const Flow<double> fl = flow(t, x);
     r.m_em = model.m_em(x);
     r.alpha = fl.alpha;
     r.xi = x[state::theta] - fl.alpha;  // GliderModel::xi without a second atan2
@@ -270,10 +264,7 @@ class GliderPlant {
   ServoActuators servo_{};
   Input applied_ = Input::Zero();
   std::size_t next_event_ = 0;
-  // The last row's state (its pitch) and flow, the anchor of flow() (still or density-only water).
-  mutable double row_theta_ = 0;
-  mutable Flow<double> row_flow_{};
-  mutable bool row_flow_valid_ = false;
+  mutable FlowAnchor<double> anchor_{};  ///< flow() in still or density-only water
   double t_ = 0;
   // The world's per-sample switches, read once (the world is fixed for the plant's life).
   bool ocean_active_ = false;
