@@ -31,6 +31,12 @@ target_compile_features(aug INTERFACE cxx_std_17)
 # --- warnings (and sanitizers) for the project's own targets, never exported ----------------------
 add_library(aug_project_options INTERFACE)
 target_compile_options(aug_project_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+# GCC's SLP vectoriser packs the model's scalar arithmetic (forces, Cramer's rule) into SSE2 pairs
+# with more shuffles than it saves: without it a simulated sample takes ~7 % fewer cycles (perf
+# stat, docs/benchmarks.md); loops are still vectorised, results are bit-identical.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(aug_project_options INTERFACE -fno-tree-slp-vectorize)
+endif()
 if(AUG_SANITIZE)
   # GCC 12's -fsanitize=address makes -Wmaybe-uninitialized fire inside libstdc++ <regex>
   # (used by Catch2); keep it a warning there.

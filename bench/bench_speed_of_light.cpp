@@ -2,7 +2,9 @@
 // with the same model in closed form (GliderModel::derivative), RK4 with the input held over each
 // 1 ms sample, and a pitch/mass/buoyancy law that needs the minimum of model work per sample, one
 // pitch_sensitivity() (omega2_dot, D and g1 from one body_forces(), what the cascade's outer loop
-// needs). No world, no sensors, no metrics, no trace: what no simulation of this loop can beat.
+// needs). Its evaluations share one FlowAnchor (libm now and then, as the simulation's plant and
+// cascade do). No world, no sensors, no metrics, no trace: what no simulation of this loop can
+// beat.
 //
 //   aug_bench_speed_of_light [REPS]        in-process: the 60 s nominal cascade STW run through
 //                                          sim::run (counting recorder, online metrics) against
@@ -18,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "aug/model/flow_anchor.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/pitch_sensitivity.hpp"
 #include "aug/sim/run.hpp"
@@ -44,11 +47,14 @@ LoopResult speed_of_light(const aug::sim::Scenario& sc, std::FILE* out, int thin
   const double Ts = sc.loop.sample_time, c1 = 0.8, k1 = 2.0, c_r = 10.0;
   const long n = std::lround(sc.loop.duration / Ts);
   GliderInput<double> u = GliderInput<double>::Zero();
-  const auto f = [&](const GliderState<double>& s) { return model.derivative(0.0, s, u); };
+  FlowAnchor<double> anchor;
+  const auto f = [&](const GliderState<double>& s) {
+    return model.derivative(0.0, s, u, {}, anchor.flow(s));
+  };
   if (out) std::fprintf(out, "t,theta,r_p1,m_b,w1,u_b\n");
   for (long k = 0; k < n; ++k) {
     // Control: outer loop through omega2_dot(r) ~ f0 + D (r - r_p1), inner mass servo, ballast.
-    const PitchSensitivity<double> ps = pitch_sensitivity(model, x);
+    const PitchSensitivity<double> ps = pitch_sensitivity(model, x, anchor.flow(x));
     const double s1 = c1 * (x[state::theta] - theta_d) + x[state::omega2];
     const double q = ps.omega2_dot + c1 * x[state::omega2];
     const double r_c = clamp(x[state::r_p1] + (-k1 * s1 - q) / ps.D, -0.09, 0.09);
