@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -177,4 +178,34 @@ TEST_CASE("metrics: glide-angle, speed and depth-rate settling; drives after set
   const Metrics none = compute_metrics(tr);
   CHECK(std::isnan(none.xi_settling_time));
   CHECK(std::isnan(none.speed_settling_time));
+}
+
+TEST_CASE("metrics: a mission's accumulator computes only the whole-run metrics",
+          "[sim][metrics][mission]") {
+  std::vector<TraceRow> tr = exponential_trace();
+  for (auto& r : tr) {
+    r.x[state::x] = 0.3 * r.t;
+    r.x[state::r_p1] = 0.001 * std::sin(r.t);
+    r.V = 0.3 - 0.1 * std::exp(-r.t);
+    r.alpha = 0.1 * std::sin(r.t);
+    r.E_hotel = 0.5 * r.t;
+  }
+  aug::sim::MetricsAccumulator single(tr.size(), tr.back().t), mission(tr.size(), tr.back().t);
+  mission.set_mission();
+  for (const auto& r : tr) {
+    single.add(r);
+    mission.add(r);
+  }
+  const Metrics s = single.result(), m = mission.result();
+  REQUIRE(std::isfinite(s.theta_settling_time));
+  REQUIRE(std::isfinite(s.theta_sse));
+  for (double Metrics::*f : aug::sim::single_manoeuvre_metrics)
+    CHECK(std::isnan(m.*f));
+  // Every other column is the same number, to the bit.
+  for (const auto& c : aug::sim::Columns<Metrics>::list) {
+    const auto& list = aug::sim::single_manoeuvre_metrics;
+    if (std::find(list.begin(), list.end(), c.value) != list.end()) continue;
+    INFO(c.name);
+    CHECK(((std::isnan(s.*c.value) && std::isnan(m.*c.value)) || s.*c.value == m.*c.value));
+  }
 }

@@ -88,6 +88,28 @@ struct GlideTarget {
   double V = std::numeric_limits<double>::quiet_NaN();   ///< [m/s]
 };
 
+/// The metrics that judge one manoeuvre (a step from t = 0 against one target, the last 10 s and
+/// 20 s of the run): NaN for a mission, whose last seconds are one leg (docs/metrics.md
+/// "Missions in metrics.csv").
+inline constexpr std::array<double Metrics::*, 17> single_manoeuvre_metrics{
+    &Metrics::theta_settling_time,
+    &Metrics::theta_sse,
+    &Metrics::m_em_settling_time,
+    &Metrics::m_em_sse,
+    &Metrics::s1_band,
+    &Metrics::s_m_band,
+    &Metrics::s2_band,
+    &Metrics::mass_travel_rate,
+    &Metrics::ballast_pumped_rate,
+    &Metrics::speed_mean,
+    &Metrics::depth_rate_mean,
+    &Metrics::depth_rate_error,
+    &Metrics::xi_settling_time,
+    &Metrics::speed_settling_time,
+    &Metrics::depth_rate_settling_time,
+    &Metrics::mass_settled_travel_rate,
+    &Metrics::pump_switch_rate};
+
 namespace detail {
 /// Entry into a band for good: the last time |e| entered max(2 % of the first |e|, floor).
 class SettlingTracker {
@@ -148,15 +170,13 @@ class MetricsAccumulator {
   /// Measure the glide angle and speed settling against `target`.
   void set_glide(const GlideTarget& target) noexcept { glide_ = target; }
 
+  /// A mission's run: the single-manoeuvre metrics (single_manoeuvre_metrics) do not apply to
+  /// it, so they are not computed and result() gives them as NaN.
+  void set_mission() noexcept { manoeuvre_ = false; }
+
   void add(const TraceRow& r) {
-    // Speed and depth rate: the run's minimum, the steady window's means, the stall.
+    // Speed and depth rate: the run's minimum, the stall.
     m_.speed_min = rows_ == 0 ? r.V : std::min(m_.speed_min, r.V);
-    if (r.t >= steady_from_) {
-      sum_V_ += r.V;
-      sum_z_dot_ += r.z_dot;
-      sum_z_dot_error_ += std::abs(r.z_dot - r.z_dot_ref);
-      ++steady_rows_;
-    }
     if (std::isfinite(stall_.V_ref) && !std::isfinite(m_.stalled_time)) {
       if (r.V < stall_.speed_fraction * stall_.V_ref) {
         if (!std::isfinite(slow_since_)) slow_since_ = r.t;
@@ -166,56 +186,22 @@ class MetricsAccumulator {
       }
     }
     const double e_theta = std::abs(r.x[state::theta] - r.theta_target);
-    const double e_m_em = std::abs(r.m_em - r.m_em_ref);
-    theta_.add(r.t, e_theta);
-    m_em_.add(r.t, e_m_em);
-    if (std::isfinite(glide_.xi)) xi_.add(r.t, std::abs(r.xi - glide_.xi));
-    if (std::isfinite(glide_.V)) speed_.add(r.t, std::abs(r.V - glide_.V));
-    if (std::isfinite(r.z_dot_ref)) depth_rate_.add(r.t, std::abs(r.z_dot - r.z_dot_ref));
-    // The drives after settling: mass travel since the pitch, pump switches since the net
-    // buoyancy last entered its band.
-    if (theta_.just_entered()) settled_mass_.restart(r.t);
-    if (m_em_.just_entered()) {
-      settled_pump_.restart(r.t);
-      pump_sign_ = (r.u_b > 0) - (r.u_b < 0);
-    }
-    // Steady-state bands and rates: rows of the steady window since the loop last settled.
-    if (theta_.just_entered() || (theta_.inside() && crossing(r.t))) pitch_.restart(r.t);
-    if (m_em_.just_entered() || (m_em_.inside() && crossing(r.t))) buoyancy_.restart(r.t);
-    const bool steady = r.t >= steady_from_;
+    if (manoeuvre_) add_manoeuvre(r, e_theta);
     if (rows_ > 0) {
-      const double dx = r.x[state::x] - prev_.x[state::x];
+      const double dx = r.x[state::x] - prev_.x;
       m_.distance_ground += dx;
       m_.distance_water += dx - 0.5 * (r.u_water + prev_.u_water) * (r.t - prev_.t);
-      m_.mass_travel += std::abs(r.x[state::r_p1] - prev_.x[state::r_p1]);
-      m_.ballast_pumped += std::abs(r.x[state::m_b] - prev_.x[state::m_b]);
+      m_.mass_travel += std::abs(r.x[state::r_p1] - prev_.r_p1);
+      m_.ballast_pumped += std::abs(r.x[state::m_b] - prev_.m_b);
       m_.iae_theta += 0.5 * (e_theta_prev_ + e_theta) * (r.t - prev_.t);
       m_.w1_total_variation += std::abs(r.w1 - prev_.w1);
       m_.u_b_total_variation += std::abs(r.u_b - prev_.u_b);
-      if (steady && theta_.inside() && r.t > pitch_.t0)
-        pitch_.travel += std::abs(r.x[state::r_p1] - prev_.x[state::r_p1]);
-      if (steady && m_em_.inside() && r.t > buoyancy_.t0)
-        buoyancy_.travel += std::abs(r.x[state::m_b] - prev_.x[state::m_b]);
-      if (theta_.inside() && r.t > settled_mass_.t0)
-        settled_mass_.travel += std::abs(r.x[state::r_p1] - prev_.x[state::r_p1]);
-      if (m_em_.inside() && r.t > settled_pump_.t0) {
-        const int sign = (r.u_b > 0) - (r.u_b < 0);
-        if (sign != pump_sign_) settled_pump_.travel += 1;  // a switch: on, off or reversed
-        pump_sign_ = sign;
-      }
     }
-    if (steady && theta_.inside()) {
-      pitch_.band = std::max(pitch_.band, std::abs(r.s1));
-      pitch_.band2 = std::max(pitch_.band2, std::abs(r.s_m));
-    }
-    if (steady && m_em_.inside()) buoyancy_.band = std::max(buoyancy_.band, std::abs(r.s2));
     m_.alpha_peak = std::max(m_.alpha_peak, std::abs(r.alpha));
     if (r.saturated != 0 && !std::isfinite(m_.saturated_time)) m_.saturated_time = r.t;
     e_theta_prev_ = e_theta;
-    prev_ = r;
-    tail_[head_] = {r.t, e_theta, e_m_em};
-    head_ = (head_ + 1) % tail_.size();
-    if (stored_ < tail_.size()) ++stored_;
+    prev_ = {r.t,  r.x[state::x], r.x[state::r_p1], r.x[state::m_b], r.u_water,
+             r.w1, r.u_b,         r.E_pump,         r.E_drive,       r.E_hotel};
     ++rows_;
   }
 
@@ -272,17 +258,72 @@ class MetricsAccumulator {
     }
     m.theta_sse = n ? sum_theta / double(n) : Metrics::nan;
     m.m_em_sse = n ? sum_m_em / double(n) : Metrics::nan;
+    if (!manoeuvre_)
+      for (double Metrics::*f : single_manoeuvre_metrics)
+        m.*f = Metrics::nan;
     return m;
   }
 
  private:
+  /// The settling, the steady window's bands, rates and means and the last tail_window's errors.
+  void add_manoeuvre(const TraceRow& r, double e_theta) {
+    if (r.t >= steady_from_) {
+      sum_V_ += r.V;
+      sum_z_dot_ += r.z_dot;
+      sum_z_dot_error_ += std::abs(r.z_dot - r.z_dot_ref);
+      ++steady_rows_;
+    }
+    const double e_m_em = std::abs(r.m_em - r.m_em_ref);
+    theta_.add(r.t, e_theta);
+    m_em_.add(r.t, e_m_em);
+    if (std::isfinite(glide_.xi)) xi_.add(r.t, std::abs(r.xi - glide_.xi));
+    if (std::isfinite(glide_.V)) speed_.add(r.t, std::abs(r.V - glide_.V));
+    if (std::isfinite(r.z_dot_ref)) depth_rate_.add(r.t, std::abs(r.z_dot - r.z_dot_ref));
+    // The drives after settling: mass travel since the pitch, pump switches since the net
+    // buoyancy last entered its band.
+    if (theta_.just_entered()) settled_mass_.restart(r.t);
+    if (m_em_.just_entered()) {
+      settled_pump_.restart(r.t);
+      pump_sign_ = (r.u_b > 0) - (r.u_b < 0);
+    }
+    // Steady-state bands and rates: rows of the steady window since the loop last settled.
+    if (theta_.just_entered() || (theta_.inside() && crossing(r.t))) pitch_.restart(r.t);
+    if (m_em_.just_entered() || (m_em_.inside() && crossing(r.t))) buoyancy_.restart(r.t);
+    const bool steady = r.t >= steady_from_;
+    if (rows_ > 0) {
+      const double dr_p1 = std::abs(r.x[state::r_p1] - prev_.r_p1);
+      const double dm_b = std::abs(r.x[state::m_b] - prev_.m_b);
+      if (steady && theta_.inside() && r.t > pitch_.t0) pitch_.travel += dr_p1;
+      if (steady && m_em_.inside() && r.t > buoyancy_.t0) buoyancy_.travel += dm_b;
+      if (theta_.inside() && r.t > settled_mass_.t0) settled_mass_.travel += dr_p1;
+      if (m_em_.inside() && r.t > settled_pump_.t0) {
+        const int sign = (r.u_b > 0) - (r.u_b < 0);
+        if (sign != pump_sign_) settled_pump_.travel += 1;  // a switch: on, off or reversed
+        pump_sign_ = sign;
+      }
+    }
+    if (steady && theta_.inside()) {
+      pitch_.band = std::max(pitch_.band, std::abs(r.s1));
+      pitch_.band2 = std::max(pitch_.band2, std::abs(r.s_m));
+    }
+    if (steady && m_em_.inside()) buoyancy_.band = std::max(buoyancy_.band, std::abs(r.s2));
+    tail_[head_] = {r.t, e_theta, e_m_em};
+    if (++head_ == tail_.size()) head_ = 0;
+    if (stored_ < tail_.size()) ++stored_;
+  }
+
   // The first row of the steady window: a settled loop's counts start again there.
   bool crossing(double t) const noexcept { return t >= steady_from_ && prev_.t < steady_from_; }
 
   struct Tail {
     double t, theta, m_em;
   };
+  /// What the next row needs of the previous one (and result() of the last).
+  struct Previous {
+    double t, x, r_p1, m_b, u_water, w1, u_b, E_pump, E_drive, E_hotel;
+  };
   Metrics m_{};
+  bool manoeuvre_ = true;  ///< false: a mission (set_mission)
   detail::SettlingTracker theta_, m_em_, xi_, speed_, depth_rate_;
   GlideTarget glide_{};
   detail::SinceSettled settled_mass_{}, settled_pump_{};  ///< travel: [m], switches
@@ -290,7 +331,7 @@ class MetricsAccumulator {
   double steady_from_ = 0;
   detail::SinceSettled pitch_{}, buoyancy_{};
   double e_theta_prev_ = 0;
-  TraceRow prev_{};
+  Previous prev_{};
   std::vector<Tail> tail_;
   std::size_t head_ = 0, stored_ = 0;
   long rows_ = 0;

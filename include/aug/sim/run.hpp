@@ -127,6 +127,7 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
   MetricsAccumulator metrics = MetricsAccumulator::for_run(o.sample_time, t_end);
   metrics.set_stall({sc.reference.speed, sc.stall_speed_fraction, sc.stall_time});
   metrics.set_glide({sc.reference.glide_angle, sc.reference.speed});
+  if constexpr (mission) metrics.set_mission();  // YoLog::apply_to: the whole mission's instead
   const double theta_target = m.ref.pitch.theta_d;
   EnergyAccumulator energy(sc.energy, sc.plant.m_p, sc.plant.g, sc.loop.ocean.rho_ref * 1e-6);
   std::optional<YoLog> yos;

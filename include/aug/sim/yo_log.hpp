@@ -156,13 +156,7 @@ class YoLog {
   /// a mission and become NaN (docs/metrics.md "Missions").
   void apply_to(Metrics& m) const {
     constexpr double nan = Metrics::nan;
-    for (double Metrics::*f :
-         {&Metrics::theta_settling_time, &Metrics::theta_sse, &Metrics::m_em_settling_time,
-          &Metrics::m_em_sse, &Metrics::s1_band, &Metrics::s_m_band, &Metrics::s2_band,
-          &Metrics::mass_travel_rate, &Metrics::ballast_pumped_rate, &Metrics::speed_mean,
-          &Metrics::depth_rate_mean, &Metrics::depth_rate_error, &Metrics::xi_settling_time,
-          &Metrics::speed_settling_time, &Metrics::depth_rate_settling_time,
-          &Metrics::mass_settled_travel_rate, &Metrics::pump_switch_rate})
+    for (double Metrics::*f : single_manoeuvre_metrics)
       m.*f = nan;
     double complete = 0, overshoot = nan;
     for (const YoStats& y : yos_) {
