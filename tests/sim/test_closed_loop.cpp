@@ -262,6 +262,15 @@ TEST_CASE("envelope: each reason is detected and named", "[sim][envelope]") {
     x[state::z] = std::numeric_limits<double>::infinity();
     CHECK(std::string(aug::sim::check_envelope(lim, x).reason) == "non-finite state (x[8])");
   }
+  SECTION("finite components whose sum overflows are inside") {
+    x[state::x] = 1.7e308;  // the quick test sums the state: inf here, the exact tests decide
+    x[state::m_b] = 1.7e308;
+    const auto c = aug::sim::check_envelope(lim, x);
+    CHECK(c.inside);
+    CHECK(std::strlen(c.reason) == 0);
+    x[state::omega2] = -std::numeric_limits<double>::infinity();
+    CHECK(std::string(aug::sim::check_envelope(lim, x).reason) == "non-finite state (x[1])");
+  }
   SECTION("v1 <= v1_min") {
     x[state::v1] = 0.0;  // equal to the limit is outside
     x[state::v3] = 0.0;

@@ -32,6 +32,14 @@ struct EnvelopeLimits {
 
 inline EnvelopeCheck check_envelope(const EnvelopeLimits& lim,
                                     const GliderState<double>& x) noexcept {
+  // The common case (every sample of a run that stays inside) in one pass: finite (a finite sum
+  // needs finite terms), and inside every bound, alpha's by |v3| <= alpha_max v1 as below. Anything
+  // else (an overflowing sum too) is decided and named by the exact tests after it.
+  const double v1_fast = x[state::v1];
+  if (std::isfinite(x.sum()) && v1_fast > lim.v1_min && v1_fast > 0 &&
+      std::abs(x[state::v3]) <= lim.alpha_max * v1_fast &&
+      std::abs(x[state::r_p1]) <= lim.r_p1_max && x[state::z] >= 0 && x[state::z] < lim.sea_floor)
+    return {};
   EnvelopeCheck c;
   for (int i = 0; i < state::size; ++i) {
     if (!std::isfinite(x[i])) {
