@@ -313,7 +313,8 @@ class CsvTraceWriter {
   }
 
   void add(const Row& r) {
-    if (count_++ % thin_ == 0) {
+    if (--to_next_ == 0) {  // a countdown: no division per row
+      to_next_ = thin_;
       append(r);
       pending_ = false;
     } else {
@@ -349,7 +350,7 @@ class CsvTraceWriter {
 
   std::ostream& out_;
   long thin_;
-  long count_ = 0;
+  long to_next_ = 1;  ///< rows until the next written one (the first is)
   Row last_{};
   bool pending_ = false;
   std::string buf_;
