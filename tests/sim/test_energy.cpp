@@ -1,6 +1,7 @@
 // The energy bookkeeping (aug/sim/energy.hpp) against hand calculations.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 
 #include "aug/sim/energy.hpp"
 
@@ -177,4 +178,42 @@ TEST_CASE("the pump's play: chattering costs nothing, a steady pumping what it m
   EnergyModel bad;
   bad.deadband = -1;
   CHECK(std::string(bad.validate().error().field) == "energy.deadband");
+}
+
+TEST_CASE("the drive bill is the formula's to the bit, with or without regeneration",
+          "[sim][energy]") {
+  // EnergyAccumulator leaves out sin(theta) where F dr <= 0 is certain without it; the bill must
+  // be the one of F = m_p (w1 + g sin(theta)) evaluated on every interval.
+  std::uint64_t seed = 2024;
+  const auto uniform = [&seed](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(seed >> 11) * 0x1.0p-53;
+  };
+  for (const bool regeneration : {false, true}) {
+    EnergyModel e;
+    e.regeneration = regeneration;
+    const double m_p = 9.0, g = 9.81;
+    EnergyAccumulator acc(e, m_p, g);
+    double drive = 0, r_p1 = 0, theta = 0.5, w1 = 0;
+    TraceRow prev = row(0, 50, 1.0, r_p1, theta, w1);
+    acc.add(prev);
+    for (int k = 1; k <= 20000; ++k) {
+      // Chattering and steady travel, pitch across 0 and beyond +-pi/2, commands beyond g.
+      r_p1 += k % 3 == 0 ? 0.0 : uniform(-1e-4, 1e-4);
+      theta = k % 1000 < 500 ? uniform(-2.0, 2.0) : 0.6 + uniform(-1e-3, 1e-3);
+      w1 = k % 7 == 0 ? uniform(-30.0, 30.0) : uniform(-0.5, 0.5);
+      const TraceRow r = row(1e-3 * k, 50, 1.0, r_p1, theta, w1);
+      const double theta_mean = 0.5 * (r.x[state::theta] + prev.x[state::theta]);
+      const double work =
+          m_p * (prev.w1 + g * std::sin(theta_mean)) * (r.x[state::r_p1] - prev.x[state::r_p1]);
+      if (work > 0)
+        drive += work / e.drive_efficiency;
+      else if (regeneration)
+        drive += e.regeneration_efficiency * work;
+      acc.add(r);
+      prev = r;
+    }
+    INFO("regeneration " << regeneration);
+    CHECK(acc.use().drive == drive);
+  }
 }

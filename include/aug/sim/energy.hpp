@@ -79,38 +79,40 @@ class EnergyAccumulator {
         m_p_(m_p),
         g_(g),
         half_play_(0.5 * model.deadband * kg_per_cm3),
-        valve_j_per_kg_(model.valve_power / (model.valve_rate * kg_per_cm3)) {}
+        valve_j_per_kg_(model.valve_power / (model.valve_rate * kg_per_cm3)),
+        half_g_(0.5 * g),
+        skip_resisted_(!model.regeneration && m_p > 0 && g > 0) {}
 
   /// The interval from the previous row to r: the commands of the previous row were held over it.
   void add(const TraceRow& r) noexcept {
-    Sample now{
-        r.t, r.x[state::m_b], r.x[state::z], r.x[state::r_p1], r.x[state::theta], r.w1 + r.delta1,
-        0.0};
-    // The engine's ballast: m_b through the play (it moves only when m_b pushes it).
-    now.m_engine = has_prev_
-                       ? std::clamp(prev_.m_engine, now.m_b - half_play_, now.m_b + half_play_)
-                       : now.m_b;
-    if (has_prev_) {
-      const double dt = now.t - prev_.t;
-      const double dm = now.m_engine - prev_.m_engine;
-      if (dm < 0) {
-        const double z = std::max(0.0, 0.5 * (now.z + prev_.z));
-        use_.pump += g_ * z * (-dm) / e_.pump_efficiency;  // (rho g z) (dm / rho) / eta
-      } else if (dm > 0) {
-        use_.pump += valve_j_per_kg_ * dm;  // valve_power x the time dV / valve_rate
-      }
-      const double dr = now.r_p1 - prev_.r_p1;
-      const double theta = 0.5 * (now.theta + prev_.theta);
-      const double force = m_p_ * (prev_.r_p1_ddot + g_ * std::sin(theta));
-      const double work = force * dr;
-      if (work > 0)
-        use_.drive += work / e_.drive_efficiency;
-      else if (e_.regeneration)
-        use_.drive += e_.regeneration_efficiency * work;
-      use_.hotel += e_.hotel_power * dt;
+    const double m_b = r.x[state::m_b], z = r.x[state::z], r_p1 = r.x[state::r_p1];
+    const double theta = r.x[state::theta];
+    if (!has_prev_) {  // the engine's ballast starts at m_b
+      prev_ = {r.t, m_b, z, r_p1, theta, r.w1 + r.delta1, m_b};
+      has_prev_ = true;
+      return;
     }
-    prev_ = now;
-    has_prev_ = true;
+    // The engine's ballast: m_b through the play (it moves only when m_b pushes it).
+    const double m_engine = std::clamp(prev_.m_engine, m_b - half_play_, m_b + half_play_);
+    const double dm = m_engine - prev_.m_engine;
+    if (dm < 0) {
+      const double z_mean = std::max(0.0, 0.5 * (z + prev_.z));
+      use_.pump += g_ * z_mean * (-dm) / e_.pump_efficiency;  // (rho g z) (dm / rho) / eta
+    } else if (dm > 0) {
+      use_.pump += valve_j_per_kg_ * dm;  // valve_power x the time dV / valve_rate
+    }
+    const double dr = r_p1 - prev_.r_p1;
+    const double theta_mean = 0.5 * (theta + prev_.theta);
+    const double r_p1_ddot = prev_.r_p1_ddot;
+    use_.hotel += e_.hotel_power * (r.t - prev_.t);
+    prev_ = {r.t, m_b, z, r_p1, theta, r.w1 + r.delta1, m_engine};
+    if (skip_resisted_ && resisted(dr, theta_mean, r_p1_ddot)) return;
+    const double force = m_p_ * (r_p1_ddot + g_ * std::sin(theta_mean));
+    const double work = force * dr;
+    if (work > 0)
+      use_.drive += work / e_.drive_efficiency;
+    else if (e_.regeneration)
+      use_.drive += e_.regeneration_efficiency * work;
   }
 
   const EnergyUse& use() const noexcept { return use_; }
@@ -120,8 +122,20 @@ class EnergyAccumulator {
   struct Sample {
     double t, m_b, z, r_p1, theta, r_p1_ddot, m_engine;
   };
+
+  /// F dr <= 0 for certain, without sin(theta) (m_p, g > 0): no travel, or the rail's share of
+  /// the weight outweighs the inertia (|g sin(theta)| >= (2 / pi) g |theta| > |r_p1_ddot| on
+  /// |theta| <= pi / 2, far beyond rounding) and the travel is against it. Without regeneration
+  /// such an interval draws nothing: the sin() (the most of this bill) is left out.
+  bool resisted(double dr, double theta, double r_p1_ddot) const noexcept {
+    if (dr == 0) return true;
+    return std::abs(theta) <= 1.5707963267948966 &&
+           std::abs(r_p1_ddot) < half_g_ * std::abs(theta) && (theta > 0) != (dr > 0);
+  }
+
   EnergyModel e_;
-  double m_p_, g_, half_play_, valve_j_per_kg_;
+  double m_p_, g_, half_play_, valve_j_per_kg_, half_g_;
+  bool skip_resisted_;  ///< resisted intervals cost nothing (no regeneration)
   Sample prev_{};
   bool has_prev_ = false;
   EnergyUse use_{};
