@@ -127,6 +127,7 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
   MetricsAccumulator metrics = MetricsAccumulator::for_run(o.sample_time, t_end);
   metrics.set_stall({sc.reference.speed, sc.stall_speed_fraction, sc.stall_time});
   metrics.set_glide({sc.reference.glide_angle, sc.reference.speed});
+  if constexpr (mission) metrics.set_mission();  // YoLog::apply_to: the whole mission's instead
   const double theta_target = m.ref.pitch.theta_d;
   EnergyAccumulator energy(sc.energy, sc.plant.m_p, sc.plant.g, sc.loop.ocean.rho_ref * 1e-6);
   std::optional<YoLog> yos;
@@ -218,13 +219,13 @@ RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o
   }
   const auto created = control::PitchReferenceShaper<double>::create(sc.shaping);
   if (!created) throw std::invalid_argument("reference: " + to_message(created.error()));
-  control::PitchReferenceShaper<double> shaper = created.value();
+  ShapedPitch shaper(created.value());
   shaper.reset(m.x0[state::theta]);
   const double Ts = o.sample_time;
   auto refs = [&](double) {
     control::GliderReference<double> r = m.ref;
     r.pitch = shaper.reference();  // this sample's; then advance to the next sample
-    (void)shaper.step(m.ref.pitch.theta_d, Ts);
+    shaper.step(m.ref.pitch.theta_d, Ts);
     return r;
   };
   return fly(sc, loop, o, m, refs, record);
