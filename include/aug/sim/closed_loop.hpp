@@ -77,16 +77,19 @@ struct RunResult {
   long samples = 0;                                                   ///< rows recorded
 };
 
-/// Why a state is outside the envelope; empty reason = inside.
+/// Why a state is outside the envelope; empty reason = inside. Built every sample: only the
+/// reason's terminator is initialised (not the whole buffer).
 struct EnvelopeCheck {
   bool inside = true;
-  char reason[96] = {};
+  char reason[96];
+  EnvelopeCheck() noexcept { reason[0] = '\0'; }
 };
 
-/// What a plant integrator reports for one sample interval.
+/// What a plant integrator reports for one sample interval (built every sample, as above).
 struct AdvanceResult {
   bool ok = true;
-  char reason[320] = {};
+  char reason[320];
+  AdvanceResult() noexcept { reason[0] = '\0'; }
 };
 
 /// The plant integrator of the sampled mode: fixed-step RK4 with n substeps per sample.
