@@ -196,9 +196,19 @@ TEST_CASE("flow_near() and FlowAnchor: nearby states' flow without libm, within 
   x[st::theta] += 0.1;
   const auto jump = anchor.flow(x), e = Model::flow(x);
   CHECK((jump.st == e.st && jump.ct == e.ct && jump.alpha == e.alpha));
-  anchor.reset();
-  x[st::theta] += 1e-5;
-  CHECK(anchor.flow(x).alpha == Model::flow(x).alpha);  // reset: libm again
+  // A state near the new anchor: flow_near from the jump's flow, bit for bit (the anchor is
+  // used, not libm).
+  GliderState<double> near = x;
+  near[st::theta] += 2e-4;
+  near[st::v1] += 1e-5;
+  aug::Flow<double> from_anchor{};
+  REQUIRE(Model::flow_near(x[st::theta], e, near, from_anchor));
+  const auto used = anchor.flow(near);
+  CHECK(
+      (used.st == from_anchor.st && used.ct == from_anchor.ct && used.alpha == from_anchor.alpha));
+  anchor.reset();  // reset: libm again, exactly
+  const auto fresh = anchor.flow(near), libm = Model::flow(near);
+  CHECK((fresh.st == libm.st && fresh.ct == libm.ct && fresh.alpha == libm.alpha));
 }
 
 TEST_CASE("rotational damping opposes omega2", "[model]") {

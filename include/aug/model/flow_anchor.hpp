@@ -4,7 +4,8 @@
 // the anchor, the last state whose flow libm computed, its flow follows from the anchor's by
 // GliderModel::flow_near (within 3 ulp of libm's); a state farther away is computed with libm
 // and becomes the anchor. Every result is one step from a libm value, so nothing accumulates.
-// In gliding flight (|omega2| ~ 0.1 rad/s) the anchor lasts ~10 samples of 1 ms.
+// At |omega2| = 0.1 rad/s (a pitch manoeuvre) an anchor lasts ~10 samples of 1 ms; in a steady
+// glide far longer (a 200 s dive of bench/mission_6h.toml called atan2 5 times in 200,000 samples).
 // Still water only (the flow through moving water depends on the water at the state).
 
 #include "aug/model/glider.hpp"
