@@ -2,7 +2,6 @@
 # the aug::cvode target, which exists only with AUG_WITH_SUNDIALS=ON (test_second_plant.cpp has
 # a CVODE case compiled when AUG_TEST_WITH_CVODE is 1).
 set(aug_sim_test_sources test_rk4.cpp test_metrics.cpp test_second_plant.cpp test_ocean.cpp test_energy.cpp test_yo_log.cpp test_actuators.cpp
-                          test_shaped_pitch.cpp
                           test_sensors.cpp)
 set(aug_sim_test_libs "")
 if(TARGET aug::cvode)

@@ -7,8 +7,6 @@
 // model's trim: what the autopilot knows), its pitch shaped from the current pitch reference.
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <limits>
 
 #include "aug/control/pitch_reference_shaper.hpp"
@@ -18,47 +16,6 @@
 namespace aug::sim {
 
 enum class Leg { dive = 0, climb = 1, surfacing = 2 };
-
-/// A pitch reference shaper (aug/control/pitch_reference_shaper.hpp) that leaves out the steps
-/// which change nothing: a step is a function of the state, the target and dt alone, so once one
-/// leaves the state as it was, to the last bit (at rest at the target, or stuck an ulp from it:
-/// most of every leg of a mission), so does every further step towards the same target.
-class ShapedPitch {
- public:
-  using Shaper = control::PitchReferenceShaper<double>;
-  ShapedPitch() = default;
-  explicit ShapedPitch(const Shaper& shaper) noexcept : shaper_(shaper) {}
-
-  void reset(double theta0) noexcept {
-    shaper_.reset(theta0);
-    at_rest_ = false;
-  }
-  const control::PitchReference<double>& reference() const noexcept { return shaper_.reference(); }
-  /// One sample of length dt towards target (Shaper::step).
-  void step(double target, double dt) noexcept {
-    if (at_rest_ && same(target, target_) && same(dt, dt_)) return;
-    const control::PitchReference<double> before = shaper_.reference();
-    (void)shaper_.step(target, dt);
-    const control::PitchReference<double>& after = shaper_.reference();
-    at_rest_ = same(before.theta_d, after.theta_d) && same(before.theta_d_dot, after.theta_d_dot) &&
-               same(before.theta_d_ddot, after.theta_d_ddot);
-    target_ = target;
-    dt_ = dt;
-  }
-
- private:
-  /// The same double to the bit (+0 and -0 differ; a NaN is never at rest).
-  static bool same(double a, double b) noexcept {
-    std::uint64_t ia = 0, ib = 0;
-    std::memcpy(&ia, &a, sizeof a);
-    std::memcpy(&ib, &b, sizeof b);
-    return ia == ib && a == a;
-  }
-
-  Shaper shaper_{};
-  bool at_rest_ = false;
-  double target_ = 0, dt_ = 0;
-};
 
 /// [mission]: the yo rule (angles in rad, depths in m, down positive).
 struct MissionSpec {
@@ -90,7 +47,7 @@ class MissionReferences {
   MissionReferences(const MissionSpec& m, const LegTrims& trims, const Shaper* shaper,
                     double theta0, double sample_time) noexcept
       : m_(m), trims_(trims), shaped_(shaper != nullptr), Ts_(sample_time) {
-    if (shaper) shaper_ = ShapedPitch(*shaper);
+    if (shaper) shaper_ = *shaper;
     shaper_.reset(theta0);
   }
 
@@ -122,7 +79,7 @@ class MissionReferences {
     const double target = theta_target();
     if (shaped_) {
       r.pitch = shaper_.reference();  // this sample's; then advance to the next sample
-      shaper_.step(target, Ts_);
+      (void)shaper_.step(target, Ts_);
     } else {
       r.pitch.theta_d = target;
     }
@@ -162,7 +119,7 @@ class MissionReferences {
   MissionSpec m_;
   LegTrims trims_;
   bool shaped_;
-  ShapedPitch shaper_{};
+  Shaper shaper_{};
   double Ts_;
   Leg leg_ = Leg::dive;
   long yo_ = 1;

@@ -219,13 +219,13 @@ RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o
   }
   const auto created = control::PitchReferenceShaper<double>::create(sc.shaping);
   if (!created) throw std::invalid_argument("reference: " + to_message(created.error()));
-  ShapedPitch shaper(created.value());
+  control::PitchReferenceShaper<double> shaper = created.value();
   shaper.reset(m.x0[state::theta]);
   const double Ts = o.sample_time;
   auto refs = [&](double) {
     control::GliderReference<double> r = m.ref;
     r.pitch = shaper.reference();  // this sample's; then advance to the next sample
-    shaper.step(m.ref.pitch.theta_d, Ts);
+    (void)shaper.step(m.ref.pitch.theta_d, Ts);
     return r;
   };
   return fly(sc, loop, o, m, refs, record);
