@@ -129,6 +129,9 @@ class CascadeController {
     if (!st) return st;
     p_ = p;
     model_ = GliderModel<Scalar>(p.nominal);
+    inner_state_bounds_ = p.inner_bounds.active() && p.inner.kind == Algorithm::variable_gain;
+    buoyancy_state_bounds_ =
+        p.buoyancy_bounds.active() && p.buoyancy.algorithm.kind == Algorithm::variable_gain;
     // Each part built in place (validated with p: none can fail here).
     Status built = outer_.init(p.outer);
     if (built) built = inner_.init(p.inner);
@@ -360,15 +363,14 @@ class CascadeController {
   // its constant bounds: the path of an inactive model is the one without any model).
   const PerturbationBounds<Scalar>* inner_bounds_at(const State& x,
                                                     PerturbationBounds<Scalar>& b) const noexcept {
-    if (!p_.inner_bounds.active() || p_.inner.kind != Algorithm::variable_gain) return nullptr;
+    if (!inner_state_bounds_) return nullptr;
     b = p_.inner_bounds.evaluate(p_.inner.variable_gain.bounds, x);
     return &b;
   }
   const PerturbationBounds<Scalar>* buoyancy_bounds_at(
       const State& x, PerturbationBounds<Scalar>& b) const noexcept {
-    const auto& a = p_.buoyancy.algorithm;
-    if (!p_.buoyancy_bounds.active() || a.kind != Algorithm::variable_gain) return nullptr;
-    b = p_.buoyancy_bounds.evaluate(a.variable_gain.bounds, x);
+    if (!buoyancy_state_bounds_) return nullptr;
+    b = p_.buoyancy_bounds.evaluate(p_.buoyancy.algorithm.variable_gain.bounds, x);
     return &b;
   }
 
@@ -432,6 +434,8 @@ class CascadeController {
   int phase_ = 0;
   Scalar at_limit_[3] = {};
   bool saturated_ = false;
+  // Whether the inner / buoyancy loop's bounds follow the state (set by init(), read per sample).
+  bool inner_state_bounds_ = false, buoyancy_state_bounds_ = false;
   bool started_ = false;
   bool fault_ = false;
 };

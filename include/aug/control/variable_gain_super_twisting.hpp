@@ -117,7 +117,11 @@ class VariableGainSuperTwisting : public detail::SuperTwistingState<Scalar> {
     gains_ = params_.gains(bounds);
     return this->step(s, dt, generalized(gains_));
   }
-  Scalar update(Scalar s, Scalar dt) noexcept { return update(s, dt, params_.bounds); }
+  /// With params().bounds: validated by init(), their gains computed there.
+  Scalar update(Scalar s, Scalar dt) noexcept {
+    gains_ = constant_gains_;
+    return this->step(s, dt, generalized(gains_));
+  }
 
   /// Gains for the bounds of the last update with valid bounds (params().bounds before any).
   const VariableGains<Scalar>& gains() const noexcept { return gains_; }
@@ -133,13 +137,15 @@ class VariableGainSuperTwisting : public detail::SuperTwistingState<Scalar> {
   explicit VariableGainSuperTwisting(const Params& params) noexcept
       : detail::SuperTwistingState<Scalar>(params.limits, params.discretisation),
         params_(params),
-        gains_(params.gains(params.bounds)) {}
+        constant_gains_(params.gains(params.bounds)),
+        gains_(constant_gains_) {}
 
   detail::GeneralizedGains<Scalar> generalized(const VariableGains<Scalar>& k) const noexcept {
     return {k.k1, k.k2, params_.k3};
   }
 
   Params params_{};
+  VariableGains<Scalar> constant_gains_{};  ///< of params_.bounds
   VariableGains<Scalar> gains_{};
 };
 

@@ -3,6 +3,9 @@
 // without exceptions (microcontroller targets). Apps turn an Error into text with
 // aug/core/error_message.hpp.
 
+#include <cmath>
+#include <limits>
+
 namespace aug {
 
 /// Why an input was refused. Strings are static; nothing here allocates.
@@ -40,9 +43,10 @@ using Status = Result<Ok>;
 
 namespace detail {
 template <class Scalar>
-constexpr bool is_finite(Scalar v) noexcept {
-  // v - v is NaN for +-inf and NaN; avoids <cmath> classification differences on embedded libcs.
-  return v == v && (v - v) == (v - v);
+bool is_finite(Scalar v) noexcept {
+  // |v| <= max is false for +-inf and NaN: one mask and one compare (GCC's fabs is a builtin), no
+  // <cmath> classification (which differs between embedded libcs) and no branch.
+  return std::abs(v) <= std::numeric_limits<Scalar>::max();
 }
 
 /// `T::create(p)` of every controller: a T built by its in-place `init(p)` (which validates p),
