@@ -49,7 +49,7 @@ LoopResult speed_of_light(const aug::sim::Scenario& sc, std::FILE* out, int thin
   GliderInput<double> u = GliderInput<double>::Zero();
   FlowAnchor<double> anchor;
   const auto f = [&](const GliderState<double>& s) {
-    return model.derivative(0.0, s, u, {}, anchor.flow(s));
+    return model.derivative(0.0, s, u, anchor.flow(s));
   };
   if (out) std::fprintf(out, "t,theta,r_p1,m_b,w1,u_b\n");
   for (long k = 0; k < n; ++k) {

@@ -145,6 +145,31 @@ class GliderModel {
   /// The same with the state's flow() already computed (fl = flow(x, water)).
   BodyForces<Scalar> body_forces(const State& x, const WaterVelocity<Scalar>& water,
                                  const Flow<Scalar>& fl) const noexcept {
+    BodyForces<Scalar> f = body_forces(x, fl);
+    if (water.u1 != Scalar(0) || water.u3 != Scalar(0)) {
+      // The added-mass parts of the Coriolis and Munk terms act on the velocity through the
+      // water (m_f1, m_f3); the hull's, the ballast's and the moving mass's on the ground's.
+      const Scalar omega2 = x[state::omega2];
+      f.X1 += p_.m_f3 * water.u3 * omega2;
+      f.X3 -= p_.m_f1 * water.u1 * omega2;
+      f.Y += (p_.m_f3 - p_.m_f1) * (fl.u1 * fl.u3 - x[state::v1] * x[state::v3]);
+    }
+    if (water.u1 != Scalar(0) || water.u3 != Scalar(0) || water.a1 != Scalar(0) ||
+        water.a3 != Scalar(0)) {
+      // The added mass accelerates with the velocity through the water: its rate in body axes is
+      // v_dot - (a - omega x water), so M_A (omega x water) and M_A a join the forces; the
+      // pressure gradient of the accelerating fluid adds m_df a (Froude-Krylov). With a steady
+      // uniform current (a = 0) this makes the motion through the water exactly that of still
+      // water (docs/model.md "Currents and waves").
+      const Scalar omega2 = x[state::omega2];
+      f.X1 += -p_.m_f1 * omega2 * water.u3 + (p_.m_df + p_.m_f1) * water.a1;
+      f.X3 += p_.m_f3 * omega2 * water.u1 + (p_.m_df + p_.m_f3) * water.a3;
+    }
+    return f;
+  }
+  /// Still water (fl = flow(x)): the forces without the water's terms, no test of the water's
+  /// velocity in the simulation's per-stage path.
+  BodyForces<Scalar> body_forces(const State& x, const Flow<Scalar>& fl) const noexcept {
     const Scalar omega2 = x[state::omega2];
     const Scalar v1 = x[state::v1], v3 = x[state::v3];
     const Scalar r_p1 = x[state::r_p1], r_p1_dot = x[state::r_p1_dot];
@@ -172,23 +197,6 @@ class GliderModel {
     // The ballast's weight at r_b forward of the centre of buoyancy (Graver's model; its inertia,
     // m_b r_b^2 ~ 0.01 kg m^2 against J2 = 12, is neglected).
     if (p_.r_b != Scalar(0)) f.Y -= x[state::m_b] * g * p_.r_b * ct;
-    if (water.u1 != Scalar(0) || water.u3 != Scalar(0)) {
-      // The added-mass parts of the Coriolis and Munk terms act on the velocity through the
-      // water (m_f1, m_f3); the hull's, the ballast's and the moving mass's on the ground's.
-      f.X1 += p_.m_f3 * water.u3 * omega2;
-      f.X3 -= p_.m_f1 * water.u1 * omega2;
-      f.Y += (p_.m_f3 - p_.m_f1) * (u1 * u3 - v1 * v3);
-    }
-    if (water.u1 != Scalar(0) || water.u3 != Scalar(0) || water.a1 != Scalar(0) ||
-        water.a3 != Scalar(0)) {
-      // The added mass accelerates with the velocity through the water: its rate in body axes is
-      // v_dot - (a - omega x water), so M_A (omega x water) and M_A a join the forces; the
-      // pressure gradient of the accelerating fluid adds m_df a (Froude-Krylov). With a steady
-      // uniform current (a = 0) this makes the motion through the water exactly that of still
-      // water (docs/model.md "Currents and waves").
-      f.X1 += -p_.m_f1 * omega2 * water.u3 + (p_.m_df + p_.m_f1) * water.a1;
-      f.X3 += p_.m_f3 * omega2 * water.u1 + (p_.m_df + p_.m_f3) * water.a3;
-    }
     return f;
   }
 
@@ -245,7 +253,19 @@ class GliderModel {
   /// The same with the state's flow() already computed (fl = flow(x, water)).
   State derivative(Scalar /*t*/, const State& x, const Input& u, const WaterVelocity<Scalar>& water,
                    const Flow<Scalar>& fl) const noexcept {
-    const Accelerations<Scalar> acc = accelerations(x, u[input::w1], body_forces(x, water, fl));
+    return derivative_from(x, u, fl, body_forces(x, water, fl));
+  }
+  /// Still water, the state's flow() already computed (fl = flow(x)).
+  State derivative(Scalar /*t*/, const State& x, const Input& u,
+                   const Flow<Scalar>& fl) const noexcept {
+    return derivative_from(x, u, fl, body_forces(x, fl));
+  }
+
+ private:
+  // dx/dt from the state's flow and forces.
+  State derivative_from(const State& x, const Input& u, const Flow<Scalar>& fl,
+                   const BodyForces<Scalar>& f) const noexcept {
+    const Accelerations<Scalar> acc = accelerations(x, u[input::w1], f);
     const Scalar v1 = x[state::v1], v3 = x[state::v3];
     State dx;
     dx[state::theta] = x[state::omega2];
@@ -260,7 +280,6 @@ class GliderModel {
     return dx;
   }
 
- private:
   Parameters p_;
 };
 

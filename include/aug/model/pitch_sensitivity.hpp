@@ -32,7 +32,7 @@ PitchSensitivity<Scalar> pitch_sensitivity(const GliderModel<Scalar>& model,
                                            const GliderState<Scalar>& x,
                                            const Flow<Scalar>& fl) noexcept {
   const auto& p = model.parameters();
-  const BodyForces<Scalar> f = model.body_forces(x, {}, fl);
+  const BodyForces<Scalar> f = model.body_forces(x, fl);
   const Scalar omega2 = x[state::omega2];
   const Scalar r1 = x[state::r_p1], r1_dot = x[state::r_p1_dot];
   const Scalar mp = p.m_p, r3 = p.r_p3;

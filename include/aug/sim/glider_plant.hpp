@@ -156,7 +156,7 @@ class GliderPlant {
 
   State derivative(double t, const State& x, const Input& u) const noexcept {
     const Input ud = disturbed_ ? Input(u + world_->disturbance.input(t, x)) : u;
-    if (!ocean_active_) return model_.derivative(t, x, ud, {}, flow(t, x));
+    if (!ocean_active_) return model_.derivative(t, x, ud, flow(t, x));
     const WaterVelocity<double> w = water(t, x);
     return model_at(t, x).derivative(t, x, ud, w, flow(t, x, w));
   }
