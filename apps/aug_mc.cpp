@@ -203,7 +203,7 @@ int run(const RunOptions& o) {
   try {
     const fs::path dir = o.out;
     apps::check_output_dir(dir);
-    if (o.keep_traces != "none") fs::create_directories(dir / "traces");
+    if (o.keep_traces != "none") apps::check_output_dir(dir / "traces");  // stale ones removed
     Meta meta{file.string(), text_hash(file), "", o.seed, (unsigned long long)o.draws,
               shard,         shards};
     for (const auto& n : names)

@@ -8,6 +8,7 @@ Short runs (--duration) keep it fast; the draws are those of the shipped data/mc
 """
 import os
 import shutil
+import socket
 import subprocess
 import sys
 
@@ -135,8 +136,17 @@ elif case == "success":
          "--out", f"{scratch}/strict"])
     summary = read(f"{scratch}/strict/mc_summary.csv").decode().splitlines()
     assert summary[1].startswith("stw,success_rate,4,0,0,"), summary[1]
-    run(["--scenario", scenario, "--draws", "4", "--duration", "30", "--controller", "stw",
-         "--keep-traces", "failures", "--out", f"{scratch}/loose"])
+    # A trace temporary left by a killed run (a dead pid on this host) is removed, and named.
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    host = "".join(c if c.isascii() and (c.isalnum() or c in ".-") else "-"
+                   for c in socket.gethostname())[:64] or "unknown-host"
+    stale = f"{scratch}/loose/traces/draw0_stw.csv.{dead.pid}@{host}.abcdef.partial"
+    os.makedirs(os.path.dirname(stale))
+    write(stale, "x\n")
+    p = run(["--scenario", scenario, "--draws", "4", "--duration", "30", "--controller", "stw",
+             "--keep-traces", "failures", "--out", f"{scratch}/loose"])
+    assert "note: removed " + stale in p.stderr, p.stderr
     rows = read(f"{scratch}/loose/mc_runs.csv").decode().splitlines()
     assert any(r.split(",")[11] == "1" for r in rows[1:]), rows
     # --keep-traces failures: a trace for each failed run, none for a success.

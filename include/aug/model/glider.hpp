@@ -264,7 +264,7 @@ class GliderModel {
  private:
   // dx/dt from the state's flow and forces.
   State derivative_from(const State& x, const Input& u, const Flow<Scalar>& fl,
-                   const BodyForces<Scalar>& f) const noexcept {
+                        const BodyForces<Scalar>& f) const noexcept {
     const Accelerations<Scalar> acc = accelerations(x, u[input::w1], f);
     const Scalar v1 = x[state::v1], v3 = x[state::v3];
     State dx;
