@@ -341,7 +341,7 @@ endforeach()
 message(STATUS "worst stack path per entry point (call graph; su = compiler, objdump = estimate "
                "from the library's instructions, an upper bound):")
 foreach(root aug_fw_cascade_step aug_fw_single_loop_step aug_fw_ekf_step aug_fw_start_cascade
-             aug_fw_start_single_loop main Reset_Handler SysTick_Handler)
+             aug_fw_start_single_loop aug_fw_start_ekf main Reset_Handler SysTick_Handler)
   worst_path(${root})
   get_property(w GLOBAL PROPERTY "worst:${root}")
   get_property(p GLOBAL PROPERTY "path:${root}")
@@ -359,10 +359,11 @@ foreach(root aug_fw_cascade_step aug_fw_single_loop_step aug_fw_ekf_step aug_fw_
   message(STATUS "  ${root}: ${w} bytes${shown}")
 endforeach()
 # Issue 17's targets: creating each float structure in place <= 1.5 KB of stack, one control
-# update <= 1 KB (worst path, newlib's large-argument sinf reduction included).
+# update <= 1 KB (worst path, newlib's large-argument sinf reduction included); the EKF's
+# in-place start-up is held to the same 1.5 KB.
 set(over "")
-foreach(limit aug_fw_start_cascade:1536 aug_fw_start_single_loop:1536 aug_fw_cascade_step:1024
-              aug_fw_single_loop_step:1024)
+foreach(limit aug_fw_start_cascade:1536 aug_fw_start_single_loop:1536 aug_fw_start_ekf:1536
+              aug_fw_cascade_step:1024 aug_fw_single_loop_step:1024)
   string(REPLACE ":" ";" limit "${limit}")
   list(GET limit 0 root)
   list(GET limit 1 bytes)
@@ -375,7 +376,7 @@ if(over)
   string(REPLACE ";" "\n  " over "${over}")
   message(FATAL_ERROR "stack over its target:\n  ${over}")
 endif()
-message(STATUS "stack targets met: start-up <= 1536 B, control update <= 1024 B per structure")
+message(STATUS "stack targets met: start-up <= 1536 B (each structure, the EKF), control update <= 1024 B per structure")
 # reach(<sym>): every function reachable from <sym>, into the global property "reached".
 function(reach sym)
   get_property(r GLOBAL PROPERTY reached)

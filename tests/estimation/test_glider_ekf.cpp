@@ -231,6 +231,46 @@ TEMPLATE_TEST_CASE("GliderEkf: a velocity log, when flagged, is used", "[estimat
   CHECK(ekf.covariance()(ekf_state::v1, ekf_state::v1) < S(3e-5));
 }
 
+TEMPLATE_TEST_CASE("GliderEkf::init in place: as create() bit for bit; refused, unchanged",
+                   "[estimation][ekf][init]", float, double) {
+  using S = TestType;
+  const Trim<S> dive = compute_trim(GliderParameters<S>{}, S(-25 * deg), S(0.3)).value();
+  typename GliderEkf<S>::Params p;
+  p.initial_state = dive.state(S(0), S(10));
+  GliderMeasurement<S> y;
+  y.set(measurement::theta, dive.theta + S(0.01));
+  y.set(measurement::z, S(10.5));
+  const GliderInput<S> u(S(0.01), S(0));
+  // A used filter (moved estimate, a latched fault) re-initialised in place ...
+  GliderEkf<S> used = GliderEkf<S>::create(p).value();
+  for (int k = 0; k < 20; ++k) {
+    REQUIRE(used.predict(u, S(0.1)));
+    REQUIRE(used.correct(y));
+  }
+  CHECK_FALSE(used.predict(u, S(-1)));
+  REQUIRE(used.fault());
+  REQUIRE(used.init(p).ok());
+  CHECK_FALSE(used.fault());
+  // ... flies exactly as a created one.
+  GliderEkf<S> fresh = GliderEkf<S>::create(p).value();
+  for (int k = 0; k < 20; ++k) {
+    REQUIRE(used.predict(u, S(0.1)) == fresh.predict(u, S(0.1)));
+    REQUIRE(used.correct(y) == fresh.correct(y));
+  }
+  CHECK(used.state() == fresh.state());
+  CHECK(used.covariance() == fresh.covariance());
+  // Refused: the error names the field and the filter carries on as it was.
+  typename GliderEkf<S>::Params bad = p;
+  bad.substeps = 0;
+  const GliderEkf<S> before = used;
+  const Status st = used.init(bad);
+  REQUIRE_FALSE(st.ok());
+  CHECK(std::string(st.error().field) == "substeps");
+  CHECK(used.params().substeps == p.substeps);
+  CHECK(used.state() == before.state());
+  CHECK(used.covariance() == before.covariance());
+}
+
 TEMPLATE_TEST_CASE("GliderEkf::create refuses bad parameters naming the field", "[estimation][ekf]",
                    float, double) {
   using S = TestType;

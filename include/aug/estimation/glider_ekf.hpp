@@ -177,13 +177,19 @@ class GliderEkf {
   GliderEkf() = default;
 
   static Result<GliderEkf> create(const Params& p) noexcept {
+    return aug::detail::create_by_init<GliderEkf>(p);
+  }
+
+  /// In-place form of create() (MCU start-up: no Result<GliderEkf> on the stack, as the
+  /// controllers' init()): validates p, then rebuilds this filter from it, reset to
+  /// p.initial_state. On an error the filter is left unchanged.
+  [[nodiscard]] Status init(const Params& p) noexcept {
     const Status st = p.validate();
-    if (!st) return st.error();
-    GliderEkf f;
-    f.params_ = p;
-    f.model_ = GliderModel<Scalar>(p.nominal);
-    f.reset();
-    return f;
+    if (!st) return st;
+    params_ = p;
+    model_ = GliderModel<Scalar>(p.nominal);
+    reset();  // clears the fault
+    return st;
   }
 
   const Params& params() const noexcept { return params_; }

@@ -148,13 +148,10 @@ extern "C" __attribute__((noinline)) bool aug_fw_start_cascade() {
 }
 #endif
 #if AUG_FW_EKF
-__attribute__((noinline)) bool start_ekf() {
+extern "C" __attribute__((noinline)) bool aug_fw_start_ekf() {
   estimation::GliderEkfParams<S> p;
   p.initial_state = g_x;  // a real autopilot: the first fix, v1, v3 from the trim
-  const auto created = estimation::GliderEkf<S>::create(p);
-  if (!created) return false;
-  g_ekf = created.value();
-  return true;
+  return g_ekf.init(p).ok();
 }
 #endif
 int main() {
@@ -167,7 +164,7 @@ int main() {
   ok = aug_fw_start_cascade() && ok;
 #endif
 #if AUG_FW_EKF
-  ok = start_ekf() && ok;
+  ok = aug_fw_start_ekf() && ok;
 #endif
   if (!ok) {
     aug_fw_fault = true;
