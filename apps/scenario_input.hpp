@@ -3,7 +3,13 @@
 // device or a FIFO, an unreadable file, a file over 1 MB, and nesting that could exhaust the stack
 // of toml++'s recursive parser (table headers or dotted keys with thousands of parts, thousands of
 // nested brackets) are refused with a message naming the file. Every shipped scenario is a few kB
-// with keys of two or three parts.
+// with keys of two or three parts. So are the inputs on which toml++ 3.3 (Debian 12's) reaches
+// __builtin_unreachable, i.e. undefined behaviour, in its Unicode whitespace test (upstream
+// marzer/tomlplusplus issues 190 and 295, fixed after 3.3): a non-ASCII character where it tests
+// for whitespace (outside strings and comments, or after a backslash in a multi-line basic
+// string), and control characters, which TOML forbids everywhere but which let its reader go on;
+// and a '}' inside an array, where toml++ 3.3 asserts (an assumption in a release build).
+// Refusing them takes a scan of strings and comments (below), not a second TOML parser.
 
 #include <sys/stat.h>
 
@@ -30,7 +36,8 @@ inline constexpr int kMaxKeyParts = 64;         ///< '.' outside strings on one 
 /// literal, multi-line) and comments are skipped; the one '.' of a number is a decimal point.
 inline void check_scenario_nesting(const std::string& file, const std::string& text) {
   int depth = 0, dots = 0, line = 1;
-  bool line_start = true;  // only blanks so far on this line
+  char open[kMaxScenarioNesting + 2] = {};  // the open brackets, innermost last (depth of them)
+  bool line_start = true;                   // only blanks so far on this line
   const std::size_t n = text.size();
   const auto fail = [&](const std::string& what) {
     throw ScenarioInputError(file + ": line " + std::to_string(line) + ": " + what);
@@ -47,6 +54,17 @@ inline void check_scenario_nesting(const std::string& file, const std::string& t
     return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
            ch == '_' || ch == '-' || ch == '"' || ch == '\'';
   };
+  for (std::size_t i = 0; i < n; ++i) {  // control characters: invalid TOML anywhere
+    const unsigned char u = static_cast<unsigned char>(text[i]);
+    if (u == '\n') ++line;
+    if ((u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "U+%04X", unsigned(u));
+      fail(std::string("a control character ") + code +
+           " (TOML allows only tab, line feed and carriage return; refused before parsing)");
+    }
+  }
+  line = 1;
   for (std::size_t i = 0; i < n; ++i) {
     const char c = text[i];
     const bool at_line_start = line_start;
@@ -66,6 +84,16 @@ inline void check_scenario_nesting(const std::string& file, const std::string& t
           if (!multi) break;  // unterminated: the parser reports it
         }
         if (c == '"' && text[i] == '\\') {
+          if (multi) {  // toml++ 3.3 tests what follows for whitespace, past a line ending too
+            std::size_t j = i + 1;
+            while (j < n &&
+                   (text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || text[j] == '\n'))
+              ++j;
+            if (j < n && static_cast<unsigned char>(text[j]) >= 0x80)
+              fail(
+                  "a non-ASCII character after a backslash in a multi-line string (write it as "
+                  "a \\u escape; refused before parsing)");
+          }
           ++i;
           if (i < n && text[i] == '\n') ++line;
           continue;
@@ -84,12 +112,15 @@ inline void check_scenario_nesting(const std::string& file, const std::string& t
         ++j;
       if (j >= n || !key_start(text[j]))
         fail("a table header must start with a key name (refused before parsing)");
-      ++depth;
+      open[depth++] = 'h';  // a header, not an array
     } else if (c == '[' || c == '{') {
-      if (++depth > kMaxScenarioNesting)
+      if (depth + 1 > kMaxScenarioNesting)
         fail("nested deeper than " + std::to_string(kMaxScenarioNesting) +
              " brackets (refused before parsing)");
+      open[depth++] = c;
     } else if (c == ']' || c == '}') {
+      if (c == '}' && depth > 0 && open[depth - 1] == '[')
+        fail("a '}' inside an array (refused before parsing)");
       if (depth > 0) --depth;
     } else if (bare(c)) {
       // A bare token (key parts, a number, a date): its dots separate key parts, unless it is
@@ -103,6 +134,11 @@ inline void check_scenario_nesting(const std::string& file, const std::string& t
       --i;
       dots += (number && in_token <= 1) ? 0 : in_token;
       if (dots >= kMaxKeyParts) fail(too_many_parts);
+      // A quote right after a bare value (or a key not ending in the '.' of a dotted key) is
+      // invalid; toml++ 3.3 reads such a value on through the quote, testing each character
+      // for whitespace (the undefined behaviour above on a non-ASCII one; found by fuzzing).
+      if (i + 1 < n && (text[i + 1] == '"' || text[i + 1] == '\'') && (number || text[i] != '.'))
+        fail("a quote right after a bare value or key (refused before parsing)");
     } else if (c == '.') {
       if (++dots >= kMaxKeyParts) fail(too_many_parts);
     } else if (static_cast<unsigned char>(c) >= 0x80) {

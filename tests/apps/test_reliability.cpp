@@ -185,6 +185,49 @@ TEST_CASE("reliability: nesting that would exhaust the parser's stack is refused
   }
 }
 
+TEST_CASE(
+    "reliability: what makes toml++ 3.3 reach undefined behaviour or an assertion is "
+    "refused; Unicode text in comments and strings is read",
+    "[apps][reliability][input]") {
+  // Control characters (TOML forbids them anywhere but let the parser run on), and a non-ASCII
+  // character where toml++ 3.3 tests for whitespace: after a backslash in a multi-line string
+  // (upstream issue 190; '\xc2\xa7' is U+00A7).
+  const std::string refused[][2] = {
+      {std::string("# a NUL \x00 in a comment\n", 23), "control character U+0000"},
+      {"# a form feed \x0c\n", "control character U+000C"},
+      {"x = \"a \x7f b\"\n", "control character U+007F"},
+      {"d = \"\"\"\\\n\xc2\xa7\"\"\"\n", "after a backslash in a multi-line string"},
+      {"d = \"\"\"a\\  \n  \n \xc2\xb0\"\"\"\n", "after a backslash in a multi-line string"},
+      {"d = \"\"\"\\\xc2\xb0\"\"\"\n", "after a backslash in a multi-line string"},
+      // A '}' where an array expects a value: toml++ 3.3 asserts.
+      {"d = [}\n", "a '}' inside an array"},
+      {"d = [1, # c\n}\n", "a '}' inside an array"},
+      {"d = {a = [1,}}\n", "a '}' inside an array"},
+      // A value run on into a quote: toml++ 3.3 reads on, testing each character for whitespace.
+      {"d = 0070\"\"(\"7p\xc9\x8f\n", "a quote right after a bare value"},
+      {"d = 1.\"\xc2\xb0\"\n", "a quote right after a bare value"},
+  };
+  for (const auto& r : refused) {
+    INFO(r[0]);
+    const std::string err = error_reading(scratch_file(minimal_text() + r[0]));
+    CHECK_THAT(err, Catch::Contains(r[1]) && Catch::Contains("refused before parsing"));
+  }
+  // Degrees, Greek letters and the like in comments and strings are fine (the reader then
+  // refuses the unknown key, not the text), and a tab is allowed everywhere.
+  const std::string fine[] = {"# pitch 25\xc2\xb0 down, \xce\xb8_d\nd = 1\n",
+                              "d = \"25\xc2\xb0\"\n",
+                              "d = '25\xc2\xb0'\n",
+                              "d = \"\"\"\n25\xc2\xb0\n\xc2\xb1 1\"\"\"\n",
+                              "d = \"\"\"\\\n  25\xc2\xb0\"\"\"\n",
+                              "d = \"\\\\\xc2\xb0\"\t# tab\n",
+                              "d.\"e\xc2\xb0\" = 1\n"};  // a dotted key's quoted part
+  for (const auto& text : fine) {
+    INFO(text);
+    const std::string err = error_reading(scratch_file(minimal_text() + text));
+    CHECK_THAT(err, !Catch::Contains("refused before parsing") && Catch::Contains("d' (line"));
+  }
+}
+
 TEST_CASE("reliability: a failed write names the system's reason", "[apps][reliability][files]") {
   // /dev/full: every write fails with ENOSPC, as on a full disk.
   const int fd = ::open("/dev/full", O_WRONLY);
