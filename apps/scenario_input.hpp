@@ -32,9 +32,10 @@ inline constexpr std::size_t kMaxScenarioBytes = std::size_t(1) << 20;  ///< 1 M
 inline constexpr int kMaxScenarioNesting = 64;  ///< brackets/braces open at once
 inline constexpr int kMaxKeyParts = 64;         ///< '.' outside strings on one line, + 1
 
-/// Throws ScenarioInputError when `text` nests deeper than the limits above. Strings (basic,
-/// literal, multi-line) and comments are skipped; the one '.' of a number is a decimal point.
-inline void check_scenario_nesting(const std::string& file, const std::string& text) {
+/// Throws ScenarioInputError when `text` nests deeper than the limits above or holds what toml++
+/// 3.3 cannot take safely (see the top of this file). Strings (basic, literal, multi-line) and
+/// comments are skipped; the one '.' of a number is a decimal point.
+inline void check_scenario_text(const std::string& file, const std::string& text) {
   int depth = 0, dots = 0, line = 1;
   char open[kMaxScenarioNesting + 2] = {};  // the open brackets, innermost last (depth of them)
   bool line_start = true;                   // only blanks so far on this line
@@ -180,7 +181,7 @@ inline std::string read_scenario_text(const std::string& file) {
   if (failed) throw ScenarioInputError(file + ": cannot read: " + std::strerror(err));
   if (text.size() > kMaxScenarioBytes)
     throw ScenarioInputError(file + ": beyond the limit of 1 MB for a scenario file");
-  check_scenario_nesting(file, text);
+  check_scenario_text(file, text);
   return text;
 }
 
