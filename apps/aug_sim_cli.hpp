@@ -198,10 +198,9 @@ inline void prepare_run(sim::Scenario& sc, const std::filesystem::path& file, co
                                   shown(o.controller) + " for structure " + structure_name);
   }
   // Each trace's temporary (csv_writer.hpp) must fit a file name (255 bytes), or the run would
-  // fail only when its turn to write comes.
-  const std::size_t suffix =
-      std::string("." + std::to_string(::getpid()) + "@" + temporary_host() + ".XXXXXX.partial")
-          .size();
+  // fail only when its turn to write comes. The pid is counted at its widest (7 digits: Linux's
+  // pid_max is at most 2^22), so the answer does not depend on which process asks.
+  const std::size_t suffix = std::string(".0000000@" + temporary_host() + ".XXXXXX.partial").size();
   for (const std::string& ctrl : sc.controller_names()) {
     const std::string trace = sc.name + "_" + ctrl + ".csv";
     if (trace.size() + suffix > 255)

@@ -1,20 +1,34 @@
 #pragma once
-// The text of a scenario file, checked before the TOML parser sees it (issue 16): a directory, a
-// device or a FIFO, an unreadable file, a file over 1 MB, and nesting that could exhaust the stack
-// of toml++'s recursive parser (table headers or dotted keys with thousands of parts, thousands of
-// nested brackets) are refused with a message naming the file. Every shipped scenario is a few kB
-// with keys of two or three parts. So are the inputs on which toml++ 3.3 (Debian 12's) reaches
-// __builtin_unreachable, i.e. undefined behaviour, in its Unicode whitespace test (upstream
-// marzer/tomlplusplus issues 190 and 295, fixed after 3.3): a non-ASCII character where it tests
-// for whitespace (outside strings and comments, or after a backslash in a multi-line basic
-// string), and control characters, which TOML forbids everywhere but which let its reader go on;
-// and a '}' inside an array, where toml++ 3.3 asserts (an assumption in a release build).
-// Refusing them takes a scan of strings and comments (below), not a second TOML parser.
+// The text of a scenario file, made safe before the TOML parser sees it.
+//
+// Refused with a message naming the file: a directory, a device or a FIFO, an unreadable file, a
+// file over 1 MB, control characters (TOML forbids them everywhere), nesting that could exhaust
+// the stack of toml++'s recursive parser (table headers or dotted keys with thousands of parts,
+// thousands of nested brackets), and two shapes on which toml++ 3.3 (Debian 12's) asserts, which
+// a release build turns into assumptions: a table header that does not start with a key, and a
+// '}' inside an array. Every shipped scenario is a few kB with keys of two or three parts.
+//
+// toml++ 3.3 reaches __builtin_unreachable (undefined behaviour) in its non-ASCII whitespace test
+// (upstream marzer/tomlplusplus issues 190 and 295, fixed after 3.3), and the inputs that get
+// there come in many shapes. So the parser is never given a non-ASCII byte: every byte of the text
+// toml++ reads is below 0x80, hence every code point it classifies is ASCII, and its Unicode
+// tables return at their first range test. To keep the meaning of valid TOML:
+//   - comments are blanked (their text is not TOML's business);
+//   - a non-ASCII character in a basic string becomes a \uXXXX or \UXXXXXXXX escape, which TOML
+//     decodes to the same characters;
+//   - a literal string ('...' or '''...''') that holds one becomes the equal basic string;
+//   - a non-ASCII character anywhere else (a bare key, a value) is invalid TOML and is refused
+//     with its line and column, as is a byte sequence that is not UTF-8;
+//   - a UTF-8 byte-order mark at the start (what some editors write) is dropped.
+// Lines stay where they were, so the parser's line numbers are the file's; its column numbers
+// count the rewritten line. The scan below follows TOML's lexical rules for strings and comments
+// only; it is not a second TOML parser.
 
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -22,7 +36,7 @@
 
 namespace aug::apps {
 
-/// Refusals of read_scenario_text; the message names the file and, for nesting, the line.
+/// Refusals of read_scenario_text; the message names the file and, where it can, the line.
 class ScenarioInputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -32,78 +46,204 @@ inline constexpr std::size_t kMaxScenarioBytes = std::size_t(1) << 20;  ///< 1 M
 inline constexpr int kMaxScenarioNesting = 64;  ///< brackets/braces open at once
 inline constexpr int kMaxKeyParts = 64;         ///< '.' outside strings on one line, + 1
 
-/// Throws ScenarioInputError when `text` nests deeper than the limits above or holds what toml++
-/// 3.3 cannot take safely (see the top of this file). Strings (basic, literal, multi-line) and
-/// comments are skipped; the one '.' of a number is a decimal point.
-inline void check_scenario_text(const std::string& file, const std::string& text) {
-  int depth = 0, dots = 0, line = 1;
+namespace detail {
+
+/// The code point of the UTF-8 sequence at text[i] and its length in bytes; length 0 when the
+/// bytes there are not UTF-8 (overlong forms, surrogates and values past U+10FFFF included).
+inline std::size_t decode_utf8(const std::string& text, std::size_t i, std::uint32_t& cp) {
+  const auto byte = [&](std::size_t k) {
+    return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u;
+  };
+  const unsigned b0 = byte(i);
+  const auto cont = [&](std::size_t k, unsigned lo, unsigned hi) {
+    const unsigned b = byte(k);
+    return b >= lo && b <= hi;
+  };
+  if (b0 < 0x80) {
+    cp = b0;
+    return 1;
+  }
+  if (b0 >= 0xC2 && b0 <= 0xDF && cont(i + 1, 0x80, 0xBF)) {
+    cp = ((b0 & 0x1Fu) << 6) | (byte(i + 1) & 0x3Fu);
+    return 2;
+  }
+  if (b0 >= 0xE0 && b0 <= 0xEF) {
+    const unsigned lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
+    if (!cont(i + 1, lo, hi) || !cont(i + 2, 0x80, 0xBF)) return 0;
+    cp = ((b0 & 0x0Fu) << 12) | ((byte(i + 1) & 0x3Fu) << 6) | (byte(i + 2) & 0x3Fu);
+    return 3;
+  }
+  if (b0 >= 0xF0 && b0 <= 0xF4) {
+    const unsigned lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
+    if (!cont(i + 1, lo, hi) || !cont(i + 2, 0x80, 0xBF) || !cont(i + 3, 0x80, 0xBF)) return 0;
+    cp = ((b0 & 0x07u) << 18) | ((byte(i + 1) & 0x3Fu) << 12) | ((byte(i + 2) & 0x3Fu) << 6) |
+         (byte(i + 3) & 0x3Fu);
+    return 4;
+  }
+  return 0;
+}
+
+/// "line L, column C" of byte `pos` (columns count characters, from 1).
+inline std::string text_position(const std::string& text, std::size_t pos) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t k = 0; k < pos && k < text.size(); ++k) {
+    const unsigned char u = static_cast<unsigned char>(text[k]);
+    if (u == '\n') {
+      ++line;
+      column = 1;
+    } else if ((u & 0xC0u) != 0x80u) {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+}  // namespace detail
+
+/// The text toml++ is given for `text`: ASCII only, with the meaning of valid TOML kept (see the
+/// top of this file). Throws ScenarioInputError, naming `file` and the position, for what is
+/// refused before parsing.
+inline std::string scenario_parser_text(const std::string& file, const std::string& text) {
+  const std::size_t n = text.size();
+  std::string out;
+  out.reserve(n + n / 8);
+  const auto fail = [&](std::size_t pos, const std::string& what) {
+    throw ScenarioInputError(file + ": " + detail::text_position(text, pos) + ": " + what +
+                             " (refused before parsing)");
+  };
+  const auto code = [](std::uint32_t cp) {
+    char b[16];
+    std::snprintf(b, sizeof b, "U+%04X", unsigned(cp));
+    return std::string(b);
+  };
+  // The escape of the non-ASCII character at text[i] (UTF-8 checked); returns its byte length.
+  const auto escape_at = [&](std::size_t i) {
+    std::uint32_t cp = 0;
+    const std::size_t len = detail::decode_utf8(text, i, cp);
+    if (len == 0) fail(i, "a byte sequence that is not UTF-8 (TOML files are UTF-8)");
+    char b[16];
+    if (cp <= 0xFFFF)
+      std::snprintf(b, sizeof b, "\\u%04X", unsigned(cp));
+    else
+      std::snprintf(b, sizeof b, "\\U%08X", unsigned(cp));
+    out += b;
+    return len;
+  };
+  const auto non_ascii = [&](std::size_t k) {
+    return k < n && static_cast<unsigned char>(text[k]) >= 0x80;
+  };
+  const auto quotes_at = [&](std::size_t k, char q) {  // the run of quotes q starting at k
+    std::size_t r = 0;
+    while (k + r < n && text[k + r] == q)
+      ++r;
+    return r;
+  };
+
+  for (std::size_t i = 0; i < n; ++i) {  // control characters: invalid TOML anywhere
+    const unsigned char u = static_cast<unsigned char>(text[i]);
+    if ((u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f)
+      fail(i, "a control character " + code(u) +
+                  " (TOML allows only tab, line feed and carriage return)");
+  }
+
+  int depth = 0, dots = 0;
   char open[kMaxScenarioNesting + 2] = {};  // the open brackets, innermost last (depth of them)
   bool line_start = true;                   // only blanks so far on this line
-  const std::size_t n = text.size();
-  const auto fail = [&](const std::string& what) {
-    throw ScenarioInputError(file + ": line " + std::to_string(line) + ": " + what);
-  };
   const auto digit = [&](std::size_t k) { return k < n && text[k] >= '0' && text[k] <= '9'; };
   const auto bare = [](char ch) {
     return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
            ch == '_' || ch == '-' || ch == '+' || ch == '.' || ch == ':';
   };
-  const std::string too_many_parts = "a key or table header with more than " +
-                                     std::to_string(kMaxKeyParts) +
-                                     " dotted parts (refused before parsing)";
   const auto key_start = [](char ch) {  // what a key (segment) may start with
     return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
            ch == '_' || ch == '-' || ch == '"' || ch == '\'';
   };
-  for (std::size_t i = 0; i < n; ++i) {  // control characters: invalid TOML anywhere
-    const unsigned char u = static_cast<unsigned char>(text[i]);
-    if (u == '\n') ++line;
-    if ((u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f) {
-      char code[8];
-      std::snprintf(code, sizeof code, "U+%04X", unsigned(u));
-      fail(std::string("a control character ") + code +
-           " (TOML allows only tab, line feed and carriage return; refused before parsing)");
-    }
-  }
-  line = 1;
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::string too_many_parts =
+      "a key or table header with more than " + std::to_string(kMaxKeyParts) + " dotted parts";
+
+  std::size_t i = n >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // byte-order mark
+  for (; i < n; ++i) {
     const char c = text[i];
     const bool at_line_start = line_start;
     line_start = (c == '\n') || (line_start && (c == ' ' || c == '\t' || c == '\r'));
     if (c == '\n') {
-      ++line;
       dots = 0;
-    } else if (c == '#') {
-      while (i + 1 < n && text[i + 1] != '\n')
-        ++i;
-    } else if (c == '"' || c == '\'') {
-      const bool multi = text.compare(i, 3, std::string(3, c)) == 0;
-      i += multi ? 3 : 1;
-      for (; i < n; ++i) {
-        if (text[i] == '\n') {
-          ++line;
-          if (!multi) break;  // unterminated: the parser reports it
-        }
-        if (c == '"' && text[i] == '\\') {
-          if (multi) {  // toml++ 3.3 tests what follows for whitespace, past a line ending too
-            std::size_t j = i + 1;
-            while (j < n &&
-                   (text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || text[j] == '\n'))
-              ++j;
-            if (j < n && static_cast<unsigned char>(text[j]) >= 0x80)
-              fail(
-                  "a non-ASCII character after a backslash in a multi-line string (write it as "
-                  "a \\u escape; refused before parsing)");
-          }
-          ++i;
-          if (i < n && text[i] == '\n') ++line;
-          continue;
-        }
-        if (text[i] == c && (!multi || text.compare(i, 3, std::string(3, c)) == 0)) {
-          if (multi) i += 2;
+      out += c;
+    } else if (c == '#') {  // a comment: blanked to its '#', but UTF-8 like the rest of a file
+      out += c;
+      while (i + 1 < n && text[i + 1] != '\n') {
+        std::uint32_t cp = 0;
+        const std::size_t len = detail::decode_utf8(text, i + 1, cp);
+        if (len == 0) fail(i + 1, "a byte sequence that is not UTF-8 (TOML files are UTF-8)");
+        i += len;
+      }
+    } else if (c == '"') {  // a basic string: non-ASCII escaped
+      const bool multi = quotes_at(i, '"') >= 3;
+      out.append(multi ? 3 : 1, '"');
+      for (i += multi ? 3 : 1; i < n; ++i) {
+        if (text[i] == '\n' && !multi) {  // unterminated: the parser reports it
+          out += '\n';
           break;
         }
+        if (text[i] == '\\') {  // an escape, or a line-ending backslash in a multi-line string
+          if (non_ascii(i + 1)) fail(i + 1, "a non-ASCII character after a backslash");
+          out += '\\';
+          if (i + 1 < n) out += text[++i];
+          continue;
+        }
+        if (non_ascii(i)) {
+          i += escape_at(i) - 1;
+          continue;
+        }
+        if (text[i] == '"') {
+          const std::size_t r = quotes_at(i, '"');
+          if (!multi || r >= 3) {  // the closing delimiter, with up to two quotes of content
+            const std::size_t take = multi ? (r < 5 ? r : 5) : 1;
+            out.append(take, '"');
+            i += take - 1;
+            break;
+          }
+        }
+        out += text[i];
       }
+    } else if (c == '\'') {  // a literal string: kept, or the equal basic string
+      const bool multi = quotes_at(i, '\'') >= 3;
+      const std::size_t from = i + (multi ? 3 : 1);
+      std::size_t to = from, close = 0;  // the content is text[from, to), then `close` quotes
+      for (; to < n; ++to) {
+        if (text[to] == '\n' && !multi) break;  // unterminated
+        if (text[to] == '\'') {
+          const std::size_t r = quotes_at(to, '\'');
+          if (!multi) {
+            close = 1;
+            break;
+          }
+          if (r >= 3) {
+            to += (r < 5 ? r : 5) - 3;
+            close = 3;
+            break;
+          }
+        }
+      }
+      bool plain = true;
+      for (std::size_t k = from; k < to; ++k)
+        plain = plain && !non_ascii(k);
+      if (plain) {
+        out.append(text, i, to + close - i);
+      } else {
+        const char* quote = multi ? "\"\"\"" : "\"";
+        out += quote;
+        for (std::size_t k = from; k < to; ++k) {
+          if (non_ascii(k)) {
+            k += escape_at(k) - 1;
+          } else {
+            if (text[k] == '\\' || text[k] == '"') out += '\\';
+            out += text[k];
+          }
+        }
+        if (close) out += quote;
+      }
+      i = to + close - 1;
     } else if (c == '[' && at_line_start && depth == 0) {
       // A table header: toml++ 3.3 asserts (undefined behaviour where assertions become
       // assumptions) on a header that does not start with a key, e.g. "[;a]" (found by fuzzing).
@@ -111,18 +251,18 @@ inline void check_scenario_text(const std::string& file, const std::string& text
       if (j < n && text[j] == '[') ++j;
       while (j < n && (text[j] == ' ' || text[j] == '\t'))
         ++j;
-      if (j >= n || !key_start(text[j]))
-        fail("a table header must start with a key name (refused before parsing)");
+      if (j >= n || !key_start(text[j])) fail(i, "a table header must start with a key name");
       open[depth++] = 'h';  // a header, not an array
+      out += c;
     } else if (c == '[' || c == '{') {
       if (depth + 1 > kMaxScenarioNesting)
-        fail("nested deeper than " + std::to_string(kMaxScenarioNesting) +
-             " brackets (refused before parsing)");
+        fail(i, "nested deeper than " + std::to_string(kMaxScenarioNesting) + " brackets");
       open[depth++] = c;
+      out += c;
     } else if (c == ']' || c == '}') {
-      if (c == '}' && depth > 0 && open[depth - 1] == '[')
-        fail("a '}' inside an array (refused before parsing)");
+      if (c == '}' && depth > 0 && open[depth - 1] == '[') fail(i, "a '}' inside an array");
       if (depth > 0) --depth;
+      out += c;
     } else if (bare(c)) {
       // A bare token (key parts, a number, a date): its dots separate key parts, unless it is
       // a number or date with one decimal point.
@@ -132,25 +272,29 @@ inline void check_scenario_text(const std::string& file, const std::string& text
         in_token += text[i] == '.';
       const bool number =
           digit(start) || ((text[start] == '+' || text[start] == '-') && digit(start + 1));
+      out.append(text, start, i - start);
       --i;
       dots += (number && in_token <= 1) ? 0 : in_token;
-      if (dots >= kMaxKeyParts) fail(too_many_parts);
-      // A quote right after a bare value (or a key not ending in the '.' of a dotted key) is
-      // invalid; toml++ 3.3 reads such a value on through the quote, testing each character
-      // for whitespace (the undefined behaviour above on a non-ASCII one; found by fuzzing).
-      if (i + 1 < n && (text[i + 1] == '"' || text[i + 1] == '\'') && (number || text[i] != '.'))
-        fail("a quote right after a bare value or key (refused before parsing)");
+      if (dots >= kMaxKeyParts) fail(start, too_many_parts);
     } else if (c == '.') {
-      if (++dots >= kMaxKeyParts) fail(too_many_parts);
-    } else if (static_cast<unsigned char>(c) >= 0x80) {
-      // Invalid TOML outside strings and comments, and toml++ 3.3's whitespace test reaches
-      // __builtin_unreachable (undefined behaviour) on e.g. U+00A1 there (found by fuzzing).
-      fail("a non-ASCII character outside a string or comment (refused before parsing)");
+      if (++dots >= kMaxKeyParts) fail(i, too_many_parts);
+      out += c;
+    } else if (non_ascii(i)) {
+      std::uint32_t cp = 0;
+      if (detail::decode_utf8(text, i, cp) == 0)
+        fail(i, "a byte sequence that is not UTF-8 (TOML files are UTF-8)");
+      fail(i, "a non-ASCII character " + code(cp) +
+                  " outside a string or comment (TOML bare keys and values are ASCII; quote "
+                  "the key)");
+    } else {
+      out += c;
     }
   }
+  return out;
 }
 
-/// Reads a scenario file: a regular file of at most kMaxScenarioBytes, nested within the limits.
+/// Reads a scenario file (a regular file of at most kMaxScenarioBytes) and returns the text for
+/// the TOML parser (scenario_parser_text).
 inline std::string read_scenario_text(const std::string& file) {
   struct stat st {};
   if (::stat(file.c_str(), &st) != 0) {
@@ -181,8 +325,7 @@ inline std::string read_scenario_text(const std::string& file) {
   if (failed) throw ScenarioInputError(file + ": cannot read: " + std::strerror(err));
   if (text.size() > kMaxScenarioBytes)
     throw ScenarioInputError(file + ": beyond the limit of 1 MB for a scenario file");
-  check_scenario_text(file, text);
-  return text;
+  return scenario_parser_text(file, text);
 }
 
 }  // namespace aug::apps

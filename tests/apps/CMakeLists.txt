@@ -77,18 +77,8 @@ if(TARGET aug_sim)
                                                                LABELS reliability)
     endforeach()
   endif()
-  # libFuzzer on the scenario reader for 30 s (clang; skipped cleanly without it): tests/fuzz/.
-  add_test(NAME fuzz_scenario_reader
-           COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/fuzz
-                   -DSECONDS=30 -P ${PROJECT_SOURCE_DIR}/tests/fuzz/RunFuzz.cmake)
-  set_tests_properties(fuzz_scenario_reader PROPERTIES LABELS fuzz TIMEOUT 600
-                                                       SKIP_REGULAR_EXPRESSION "FUZZ SKIPPED")
-  # The same for aug_sim's command line (apps/aug_sim_cli.hpp).
-  add_test(NAME fuzz_cli_parser
-           COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/fuzz
-                   -DSECONDS=30 -DHARNESS=fuzz_cli -P ${PROJECT_SOURCE_DIR}/tests/fuzz/RunFuzz.cmake)
-  set_tests_properties(fuzz_cli_parser PROPERTIES LABELS fuzz TIMEOUT 600
-                                                  SKIP_REGULAR_EXPRESSION "FUZZ SKIPPED")
+  # libFuzzer on the scenario reader and aug_sim's command line: tests/fuzz/Fuzz.cmake.
+  include(${PROJECT_SOURCE_DIR}/tests/fuzz/Fuzz.cmake)
   aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
   # The shipped scenarios' metrics against the stored reference (tolerance in the script).
   if(EXISTS /usr/bin/python3)

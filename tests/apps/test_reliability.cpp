@@ -6,11 +6,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -185,47 +187,114 @@ TEST_CASE("reliability: nesting that would exhaust the parser's stack is refused
   }
 }
 
-TEST_CASE(
-    "reliability: what makes toml++ 3.3 reach undefined behaviour or an assertion is "
-    "refused; Unicode text in comments and strings is read",
-    "[apps][reliability][input]") {
-  // Control characters (TOML forbids them anywhere but let the parser run on), and a non-ASCII
-  // character where toml++ 3.3 tests for whitespace: after a backslash in a multi-line string
-  // (upstream issue 190; '\xc2\xa7' is U+00A7).
+TEST_CASE("reliability: refused before parsing, with the line and column",
+          "[apps][reliability][input]") {
   const std::string refused[][2] = {
+      // Control characters: TOML forbids them anywhere, but toml++ 3.3 reads on.
       {std::string("# a NUL \x00 in a comment\n", 23), "control character U+0000"},
       {"# a form feed \x0c\n", "control character U+000C"},
       {"x = \"a \x7f b\"\n", "control character U+007F"},
-      {"d = \"\"\"\\\n\xc2\xa7\"\"\"\n", "after a backslash in a multi-line string"},
-      {"d = \"\"\"a\\  \n  \n \xc2\xb0\"\"\"\n", "after a backslash in a multi-line string"},
-      {"d = \"\"\"\\\xc2\xb0\"\"\"\n", "after a backslash in a multi-line string"},
-      // A '}' where an array expects a value: toml++ 3.3 asserts.
+      // Where toml++ 3.3 asserts: a '}' where an array expects a value, a header without a key.
       {"d = [}\n", "a '}' inside an array"},
       {"d = [1, # c\n}\n", "a '}' inside an array"},
       {"d = {a = [1,}}\n", "a '}' inside an array"},
-      // A value run on into a quote: toml++ 3.3 reads on, testing each character for whitespace.
-      {"d = 0070\"\"(\"7p\xc9\x8f\n", "a quote right after a bare value"},
-      {"d = 1.\"\xc2\xb0\"\n", "a quote right after a bare value"},
+      {"[;a]\n", "a table header must start with a key name"},
+      // Non-ASCII outside strings and comments (invalid TOML), with the character's code.
+      {"\xce\xb8_d = 1\n", "column 1: a non-ASCII character U+03B8 outside a string or comment"},
+      {"d = 25\xc2\xb0\n", "column 7: a non-ASCII character U+00B0 outside"},
+      // Not UTF-8: a stray continuation byte, an overlong '/', a surrogate, past U+10FFFF.
+      {"d = \"\x80\"\n", "column 6: a byte sequence that is not UTF-8"},
+      {"d = '\xc0\xaf'\n", "not UTF-8"},
+      {"d = \"\xed\xa0\x80\"\n", "not UTF-8"},
+      {"d = \"\xf4\x90\x80\x80\"\n", "not UTF-8"},
+      {"# \xff\n", "not UTF-8"},  // comments are UTF-8 too
+      // A backslash before a non-ASCII character is no TOML escape.
+      {"d = \"\\\xc2\xb0\"\n", "a non-ASCII character after a backslash"},
+      {"d = \"\"\"\\\xc2\xb0\"\"\"\n", "a non-ASCII character after a backslash"},
   };
+  const std::string minimal = minimal_text();
+  const int last = 1 + int(std::count(minimal.begin(), minimal.end(), '\n'));
   for (const auto& r : refused) {
     INFO(r[0]);
-    const std::string err = error_reading(scratch_file(minimal_text() + r[0]));
-    CHECK_THAT(err, Catch::Contains(r[1]) && Catch::Contains("refused before parsing"));
+    const fs::path file = scratch_file(minimal + r[0]);
+    const std::string input = r[0];
+    const int line = last + int(std::count(input.begin(), input.end(), '\n')) - 1;
+    const std::string err = error_reading(file);
+    CHECK_THAT(
+        err, Catch::Contains(r[1]) && Catch::Contains("refused before parsing") &&
+                 Catch::StartsWith(file.string() + ": line " + std::to_string(line) + ", column "));
   }
-  // Degrees, Greek letters and the like in comments and strings are fine (the reader then
-  // refuses the unknown key, not the text), and a tab is allowed everywhere.
-  const std::string fine[] = {"# pitch 25\xc2\xb0 down, \xce\xb8_d\nd = 1\n",
-                              "d = \"25\xc2\xb0\"\n",
-                              "d = '25\xc2\xb0'\n",
-                              "d = \"\"\"\n25\xc2\xb0\n\xc2\xb1 1\"\"\"\n",
-                              "d = \"\"\"\\\n  25\xc2\xb0\"\"\"\n",
-                              "d = \"\\\\\xc2\xb0\"\t# tab\n",
-                              "d.\"e\xc2\xb0\" = 1\n"};  // a dotted key's quoted part
-  for (const auto& text : fine) {
-    INFO(text);
-    const std::string err = error_reading(scratch_file(minimal_text() + text));
-    CHECK_THAT(err, !Catch::Contains("refused before parsing") && Catch::Contains("d' (line"));
+  // The value run on into a quote that the fuzzer found: now the parser's to refuse, as invalid
+  // TOML, having seen the non-ASCII character only as an escape.
+  CHECK_THAT(error_reading(scratch_file(minimal + "d = 0070\"\"(\"7p\xc9\x8f\n")),
+             Catch::Contains("malformed TOML"));
+}
+
+TEST_CASE("reliability: the parser is given ASCII only, and Unicode reads as written",
+          "[apps][reliability][input]") {
+  using aug::apps::scenario_parser_text;
+  const auto ascii = [](const std::string& s) {
+    return std::all_of(s.begin(), s.end(), [](char c) { return (unsigned char)c < 0x80; });
+  };
+  // (TOML, the value of d as UTF-8): strings of every kind, comments in any language.
+  const std::string cases[][2] = {
+      {"d = \"25\xc2\xb0 \xce\xb8_d\"", "25\xc2\xb0 \xce\xb8_d"},
+      {"d = \"\xf0\x9f\x98\x80 and \\\" \xe2\x82\xac\"", "\xf0\x9f\x98\x80 and \" \xe2\x82\xac"},
+      {"d = 'C:\\temp \"25\xc2\xb0\"'", "C:\\temp \"25\xc2\xb0\""},
+      {"d = '''\nline \"one\" \xc2\xb1 1\n\xce\xb8'''", "line \"one\" \xc2\xb1 1\n\xce\xb8"},
+      {"d = '''a\xc2\xb0'''''", "a\xc2\xb0''"},
+      {"d = \"\"\"\\\n   \xc2\xa7\"\"\"", "\xc2\xa7"},
+      {"d = \"\"\"a\\  \n  \n \xc2\xb0\"\"\"", "a\xc2\xb0"},
+      {"d = \"\"\"\"\xc2\xb0\"\"\"\"\"", "\"\xc2\xb0\"\""},
+      {"# \xe8\xa7\x92\xe5\xba\xa6 (pitch), 25\xc2\xb0 down\nd = 'x' # \xce\xb8\n", "x"},
+      {"\xef\xbb\xbf"
+       "d = \"bom\"",
+       "bom"},  // a byte-order mark at the start
+      {"\"\xd0\xba\xd0\xbb\xd1\x8e\xd1\x87\" = 1\nd = \"\xd0\xb7\"", "\xd0\xb7"},
+  };
+  for (const auto& c : cases) {
+    INFO(c[0]);
+    const std::string text = scenario_parser_text("t.toml", c[0]);
+    CHECK(ascii(text));
+    const toml::table t = toml::parse(text, std::string("t.toml"));
+    CHECK(t["d"].value_or(std::string("?")) == c[1]);
   }
+  // A quoted key keeps its name.
+  const toml::table keys = toml::parse(
+      scenario_parser_text("t.toml", "[\"\xce\xb8\"]\n'\xc2\xb0' = 2\n"), std::string("t.toml"));
+  CHECK(keys["\xce\xb8"]["\xc2\xb0"].value_or(0) == 2);
+  // Lines stay where they were: the parser's line numbers are the file's.
+  try {
+    (void)toml::parse(scenario_parser_text("t.toml", "# \xce\xb8\nd = '\xce\xb8'\ne = [\n"),
+                      std::string("t.toml"));
+    FAIL("parsed");
+  } catch (const toml::parse_error& e) {
+    CHECK(e.source().begin.line == 3);
+  }
+  // Through the reader: a description in any language is the scenario's, byte for byte.
+  const std::string description = "\xce\xa9mega, 25\xc2\xb0 \xe8\xa7\x92\xe5\xba\xa6";
+  const aug::sim::Scenario sc = read_scenario_file(
+      scratch_file(with_key("", "description", "'" + description + "'") + "# \xce\xb8\n"));
+  CHECK(sc.description == description);
+  // Any bytes at all: refused with a message, or given to the parser as ASCII.
+  std::mt19937 rng(20261221);
+  const std::string alphabet = "ab=.[]{}'\"\\# \n\t1\xc2\xb0\xce\xe8\xff\x80\xf0\x9f";
+  int read = 0;
+  for (int k = 0; k < 20000; ++k) {
+    std::string s(std::size_t(rng() % 24), ' ');
+    for (char& ch : s)
+      ch = alphabet[rng() % alphabet.size()];
+    std::string text, error;
+    try {
+      text = scenario_parser_text("t.toml", s);
+      ++read;
+    } catch (const aug::apps::ScenarioInputError& e) {
+      error = e.what();
+    }
+    CHECK(ascii(text));
+    if (!error.empty()) CHECK_THAT(error, Catch::StartsWith("t.toml: line "));
+  }
+  CHECK(read > 1000);
 }
 
 TEST_CASE("reliability: a failed write names the system's reason", "[apps][reliability][files]") {

@@ -1,12 +1,12 @@
-// libFuzzer harness for aug_sim's command line (issue 16): the input is split into argv words
+// libFuzzer harness for aug_sim's command line: the input is split into argv words
 // (at NUL bytes when it has any, else at whitespace) and parsed by the very CLI11 definition
 // aug_sim uses (apps/aug_sim_cli.hpp), then checked as aug_sim checks it before running: the
 // option values, and the overrides applied to a shipped scenario read once at start-up
 // (prepare_run: loop options, outer rate, mode / integrator, structure, controller, trace size).
 // Any input must parse and pass, or be refused with an exit code or std::invalid_argument; a
 // crash, a sanitizer report, another exception, an option value outside its documented range or
-// a hang is a bug. Nothing per input touches the disk or runs a simulation. Built and run by
-// tests/fuzz/RunFuzz.cmake (HARNESS=fuzz_cli), seeded with tests/fuzz/cli_seeds/.
+// a hang is a bug. Nothing per input touches the disk or runs a simulation. Built by
+// tests/fuzz/Fuzz.cmake, run by RunFuzz.cmake, seeded with tests/fuzz/cli_seeds/.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
