@@ -66,34 +66,20 @@ struct TuneSpec {
   Weights weights{};
 };
 
-/// Where gain `key` lives in the cascade's parameters (nullptr: no such gain).
+/// Where gain `key` lives in the cascade's parameters (nullptr: no such gain): the reader's rows
+/// of [cascade.<name>] and its loops (apps/scenario/keys.hpp) that are gains.
 double* gain_of(control::CascadeParams<double>& p, const std::string& key) {
-  if (key == "c1") return &p.c1;
-  if (key == "c_r") return &p.c_r;
-  if (key == "k_xi") return &p.k_xi;
-  if (key == "filter_omega") return &p.filter.omega_f;
+  namespace keys = apps::scenario;
+  for (const auto& k : keys::kCascadeKeys)
+    if (k.gain && key == k.key) return &k.of(p);
   const auto dot = key.find('.');
   if (dot == std::string::npos) return nullptr;
   const std::string loop = key.substr(0, dot), k = key.substr(dot + 1);
-  control::AlgorithmParams<double>* a = loop == "outer"      ? &p.outer
-                                        : loop == "inner"    ? &p.inner
-                                        : loop == "buoyancy" ? &p.buoyancy.algorithm
-                                                             : nullptr;
-  if (!a) return nullptr;
-  switch (a->kind) {
-    case control::Algorithm::stw:
-      return k == "k1" ? &a->stw.k1 : k == "k2" ? &a->stw.k2 : nullptr;
-    case control::Algorithm::generalized:
-      return k == "k1"   ? &a->generalized.k1
-             : k == "k2" ? &a->generalized.k2
-             : k == "k3" ? &a->generalized.k3
-                         : nullptr;
-    case control::Algorithm::variable_gain:
-      return k == "beta"      ? &a->variable_gain.beta
-             : k == "epsilon" ? &a->variable_gain.epsilon
-             : k == "delta"   ? &a->variable_gain.delta
-             : k == "k3"      ? &a->variable_gain.k3
-                              : nullptr;
+  for (const auto& l : keys::kCascadeLoops) {
+    if (loop != l.key) continue;
+    control::AlgorithmParams<double>& a = l.of(p);
+    const auto* row = keys::algorithm_gain(a.kind, k);
+    return row ? &row->of(a) : nullptr;
   }
   return nullptr;
 }
@@ -107,7 +93,7 @@ control::CascadeParams<double>& cascade_of(sim::Scenario& sc, const std::string&
 TuneSpec read_tune(const fs::path& path, sim::Scenario& sc, const std::string& controller) {
   const std::string file = path.string();
   const toml::table root = toml::parse(apps::read_scenario_text(file), file);
-  apps::detail::Section top(root, "", file);
+  apps::Section top(root, "", file);
   if (!top.has("tune")) top.fail("tune", "missing: aug_tune needs a [tune] section");
   auto t = top.section("tune");
   TuneSpec s;
@@ -137,8 +123,7 @@ TuneSpec read_tune(const fs::path& path, sim::Scenario& sc, const std::string& c
   if (const toml::array* a = t.array_of_tables("scenarios")) {  // [[tune.scenarios]] file = ..
     int i = 0;
     for (const auto& node : *a) {
-      apps::detail::Section e(*node.as_table(), "tune.scenarios[" + std::to_string(i++) + "]",
-                              file);
+      apps::Section e(*node.as_table(), "tune.scenarios[" + std::to_string(i++) + "]", file);
       fs::path p = e.text("file", "");
       if (p.empty()) e.fail("file", "missing (a scenario file, relative to this one)");
       if (p.is_relative()) p = path.parent_path() / p;
@@ -166,7 +151,7 @@ TuneSpec read_tune(const fs::path& path, sim::Scenario& sc, const std::string& c
     for (auto&& [k, v] : *gt)
       keys.emplace_back(k.str());
   if (keys.empty()) t.fail("gains", "missing: name at least one gain, e.g. outer.k1 = {...}");
-  const auto read_gain = [&](apps::detail::Section& parent, const std::string& key,
+  const auto read_gain = [&](apps::Section& parent, const std::string& key,
                              const std::string& full) {
     double* p = gain_of(params, full);
     if (!p)

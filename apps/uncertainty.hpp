@@ -15,8 +15,11 @@
 
 #include "aug/model/trim.hpp"
 #include "aug/sim/run.hpp"
+#include "scenario/keys.hpp"
+#include "scenario/plant.hpp"
 #include "scenario_file.hpp"
 #include "scenario_input.hpp"
+#include "toml_section.hpp"
 
 namespace aug::apps {
 enum class Distribution { uniform, normal, truncated_normal, log_uniform };
@@ -123,9 +126,8 @@ inline double* target(sim::Scenario& sc, const std::string& group, const std::st
     return nullptr;
   }
   if (group == "disturbance") {
-    if (key == "a1") return &sc.loop.disturbance.a1;
-    if (key == "a2") return &sc.loop.disturbance.a2;
-    if (key == "omega") return &sc.loop.disturbance.omega;
+    for (const auto& k : scenario::kDisturbanceKeys)
+      if (key == k.key) return &k.of(sc.loop.disturbance);
     return nullptr;
   }
   if (group == "initial" || group == "reference") {
@@ -145,8 +147,13 @@ inline std::size_t sensor_index(const std::string& key) {
 }
 
 inline std::string group_keys(const std::string& group) {
-  if (group == "plant" || group == "model") return parameter_names() + ", hydro";
-  if (group == "disturbance") return "a1, a2, omega";
+  if (group == "plant" || group == "model") return scenario::parameter_names() + ", hydro";
+  if (group == "disturbance") {
+    std::string names;
+    for (const auto& k : scenario::kDisturbanceKeys)
+      names += (names.empty() ? "" : ", ") + std::string(k.key);
+    return names;
+  }
   if (group == "initial" || group == "reference") return "glide_angle, speed";
   std::string names;
   for (int i : sim::SensorSet::quantities)
@@ -202,7 +209,7 @@ inline UncertainVariable read_variable(Section& v, const std::string& name, bool
 inline UncertaintySpec read_uncertainty(const std::filesystem::path& path) {
   const std::string file = path.string();
   toml::table root = parse_scenario_toml(file);
-  detail::Section top(root, "", file);
+  Section top(root, "", file);
   UncertaintySpec spec;
   auto u = top.section("uncertainty");
   static const char* const groups[] = {"plant",   "model",     "disturbance",
@@ -237,7 +244,7 @@ inline UncertaintySpec read_uncertainty(const std::filesystem::path& path) {
   spec.success.saturated = s.flag("accept_saturated", false);
   spec.success.stalled = s.flag("accept_stalled", false);
   spec.success.theta_sse_max =
-      s.positive("theta_sse_max_deg", spec.success.theta_sse_max / detail::kDeg) * detail::kDeg;
+      s.positive("theta_sse_max_deg", spec.success.theta_sse_max / kDeg) * kDeg;
   spec.success.theta_settling_max =
       s.positive("theta_settling_max", spec.success.theta_settling_max);
   spec.success.m_em_settling_max = s.positive("m_em_settling_max", spec.success.m_em_settling_max);

@@ -1,0 +1,176 @@
+#pragma once
+// [controllers.<name>] (the paper's single loop) and [cascade.<name>] (the cascade), each loop's
+// algorithm and gains (docs/scenarios.md).
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "../toml_section.hpp"
+#include "aug/sim/scenario.hpp"
+#include "keys.hpp"
+
+namespace aug::apps::scenario {
+
+/// The sections a controller's validation error may be the user's in: its own table, [model]
+/// over [plant] (a model parameter is named model.<key> where [model] gives it, else
+/// plant.<key>) and [actuators] (the cascade's limits).
+struct ControllerKeys {
+  const Section& model;
+  const Section& actuators;
+};
+
+/// Fails on the controller's validation error, under the key the user wrote.
+template <class T, std::size_t N>
+[[noreturn]] void fail_params(const Section& controller, const ControllerKeys& keys, const Error& e,
+                              const Key<T> (&rows)[N]) {
+  if (is_glider_parameter(e.field)) keys.model.fail(e.field, to_message(e));
+  if (row_of_field(rows, e.field)) controller.fail(e, rows);
+  if (row_of_field(kActuatorKeys, e.field)) keys.actuators.fail(e, kActuatorKeys);
+  controller.fail(e.field, to_message(e));  // a loop's gain: it was checked as its loop was read
+}
+
+/// One channel's algorithm: [controllers.<name>.pitch] or [controllers.<name>.buoyancy].
+/// With `bounds` (the cascade's inner and buoyancy loops), a variable_gain loop may also give
+/// the state-dependent bound coefficients g1_theta ... g2_m_b (disturbance_bound_model.hpp).
+inline AlgorithmParams read_algorithm(Section s, control::Algorithm kind,
+                                      control::Discretisation disc,
+                                      control::DisturbanceBoundModel<double>* bounds = nullptr) {
+  AlgorithmParams a;
+  a.kind = kind;
+  disc = s.choice("discretisation", disc);  // a loop may override its table's discretisation
+  const double z_max = s.positive("z_max", std::numeric_limits<double>::infinity());
+  for (const AlgorithmKey& r : kAlgorithmKeys)
+    if (r.kind == kind) s.read(r.k, a);
+  switch (kind) {
+    case control::Algorithm::stw:
+      a.stw.discretisation = disc;
+      a.stw.limits.z_max = z_max;
+      break;
+    case control::Algorithm::generalized:
+      a.generalized.discretisation = disc;
+      a.generalized.limits.z_max = z_max;
+      break;
+    case control::Algorithm::variable_gain:
+      a.variable_gain.discretisation = disc;
+      a.variable_gain.limits.z_max = z_max;
+      if (bounds) {
+        s.read_all(kBoundKeys, *bounds);
+        if (const Status bs = bounds->validate(); !bs) s.fail(bs.error(), kBoundKeys);
+      }
+      break;
+  }
+  if (const Status st = a.validate(); !st) {
+    for (const AlgorithmKey& r : kAlgorithmKeys)
+      if (r.kind == kind && st.error().field == std::string(r.k.field))
+        s.fail(r.k.key, to_message(st.error()));
+    s.fail(st.error().field, to_message(st.error()));  // z_max, the limits: the names are keys
+  }
+  s.done();
+  return a;
+}
+
+inline control::Algorithm read_kind(Section& s) {
+  if (!s.has("algorithm"))
+    s.fail("algorithm",
+           "missing (one of: " + sim::name_list<control::Algorithm>() + " is required)");
+  return s.choice("algorithm", control::Algorithm::stw);
+}
+
+/// [controllers.<name>]: the paper's single-loop law, exactly as designed (no actuator limits).
+inline sim::SingleLoopSpec read_controller(Section s, const std::string& name,
+                                           const GliderParameters<double>& nominal,
+                                           const ControllerKeys& keys) {
+  sim::SingleLoopSpec c;
+  c.name = name;
+  const control::Algorithm kind = read_kind(s);
+  const auto disc = s.choice("discretisation", control::Discretisation::explicit_euler);
+  s.read_all(kSingleLoopKeys, c.params);
+  auto& pitch = c.params.pitch;
+  pitch.input_gain = s.choice("input_gain", control::InputGain::unnormalised);
+  const bool known = s.flag("known_disturbance", false);
+  pitch.known_disturbance = known;
+  pitch.nominal = nominal;
+  pitch.algorithm = read_algorithm(s.section("pitch"), kind, disc);
+  auto& buoy = c.params.buoyancy;
+  buoy.known_disturbance = known;
+  buoy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc);
+  if (const Status st = c.params.validate(); !st) fail_params(s, keys, st.error(), kSingleLoopKeys);
+  s.done();
+  return c;
+}
+
+/// [cascade.<name>]: the cascade with its outer, inner and buoyancy loops and the actuators.
+inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
+                                     const GliderParameters<double>& nominal, const Actuators& a,
+                                     const ControllerKeys& keys) {
+  sim::CascadeSpec c;
+  c.name = name;
+  const control::Algorithm kind = read_kind(s);
+  const auto disc = s.choice("discretisation", control::Discretisation::explicit_euler);
+  auto& p = c.params;
+  s.read_all(kCascadeKeys, p);
+  // Command the mass within 90 % of its rail: it overshoots its filtered reference slightly
+  // (a servo drive stops at its setpoint: the whole range).
+  p.r_p1_max = a.servo ? a.r_p1_max : sim::kCommandRailFraction * a.r_p1_max;
+  p.filter.rate_max = a.r_p1_dot_max;
+  // Servo drives: the mass follows r_ref at the drive's speed and the pump its setpoint, so the
+  // inner loop's w1 and the buoyancy loop's u_b are not flown and their limits do not apply.
+  p.w1_max = a.servo ? std::numeric_limits<double>::infinity() : a.w1_max;
+  p.saturation_time = a.saturation_time;
+  p.nominal = nominal;
+  p.outer = read_algorithm(s.section("outer"), kind, disc);
+  p.inner = read_algorithm(s.section("inner"), kind, disc, &p.inner_bounds);
+  p.buoyancy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc, &p.buoyancy_bounds);
+  p.buoyancy.u_b_max = a.servo ? std::numeric_limits<double>::infinity() : a.u_b_max;
+  p.buoyancy.m_b_min = a.m_b_min;
+  p.buoyancy.m_b_max = a.m_b_max;
+  if (const Status st = p.validate(); !st) fail_params(s, keys, st.error(), kCascadeKeys);
+  s.done();
+  return c;
+}
+
+/// The named tables of [<table>.<name>], each read by read_one(section, name); whether any.
+template <class ReadOne>
+bool read_named(Section& top, const toml::table& root, const char* table, ReadOne read_one) {
+  auto cs = top.section(table);
+  std::vector<std::string> names;
+  if (const toml::table* t = root[table].as_table())
+    for (auto&& [k, v] : *t)
+      names.emplace_back(k.str());
+  for (const auto& name : names) {
+    if (name.empty() ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
+      cs.fail(name, "controller names use a-z, 0-9, '_' and '-' only");
+    read_one(cs.section(name.c_str()), name);
+  }
+  cs.done();
+  return !names.empty();
+}
+
+/// [controllers.*] and [cascade.*]: only the tables of the structure that flies are required;
+/// both may be present.
+inline void read_controllers(Section& top, const toml::table& root, sim::Scenario& sc,
+                             const Actuators& act, const std::string& file) {
+  static const toml::table no_table;
+  const auto keys_of = [&](const char* name) {
+    const toml::table* t = root[name].as_table();
+    return t ? t : &no_table;
+  };
+  const Section plant_keys(*keys_of("plant"), "plant", file);
+  const Section model_keys(*keys_of("model"), "model", file, plant_keys);
+  const Section actuator_keys(*keys_of("actuators"), "actuators", file);
+  const ControllerKeys keys{model_keys, actuator_keys};
+  const bool has_single_loops = read_named(top, root, "controllers", [&](Section s, const auto& n) {
+    sc.single_loops.push_back(read_controller(std::move(s), n, sc.model, keys));
+  });
+  const bool has_cascades = read_named(top, root, "cascade", [&](Section s, const auto& n) {
+    sc.cascades.push_back(read_cascade(std::move(s), n, sc.model, act, keys));
+  });
+  if (sc.structure == sim::Structure::paper && !has_single_loops)
+    top.fail("controllers", "structure = \"paper\" needs [controllers.<name>] tables");
+  if (sc.structure == sim::Structure::cascade && !has_cascades)
+    top.fail("cascade", "structure = \"cascade\" needs [cascade.<name>] tables");
+}
+
+}  // namespace aug::apps::scenario

@@ -1,0 +1,15 @@
+#pragma once
+// [envelope]: the flight envelope a run must stay inside (aug/sim/envelope.hpp).
+
+#include "../toml_section.hpp"
+#include "aug/sim/scenario.hpp"
+#include "keys.hpp"
+
+namespace aug::apps::scenario {
+
+inline void read_envelope(Section e, sim::EnvelopeLimits& limits) {
+  e.read_all(kEnvelopeKeys, limits);
+  e.done();
+}
+
+}  // namespace aug::apps::scenario
