@@ -251,7 +251,8 @@ int run(const RunOptions& o) {
               // Deterministic: flown again with the trace written (failures are known after).
               const std::string f = "draw" + std::to_string(d.index) + "_" + name + ".csv";
               apps::AtomicFile tf(dir / "traces" / f);
-              apps::CsvTraceWriter<sim::TraceRow> trace(tf.stream(), 1);
+              apps::CsvTraceWriter<sim::TraceRow> trace(
+                  tf.stream(), sim::recording_thin(nominal.loop.sample_time, nominal.thin));
               apps::run_draw(nominal, spec, d, name,
                              [&](const sim::TraceRow& row) { trace.add(row); });
               trace.finish();
@@ -410,7 +411,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--resume", o.resume, "continue an interrupted run in DIR, skipping done draws");
   app.add_option("--keep-traces", o.keep_traces,
-                 "write DIR/traces/draw<k>_<controller>.csv for failures or all runs")
+                 "write DIR/traces/draw<k>_<controller>.csv for failures or all runs (at the "
+                 "scenario's recording rate: its `thin`, else one row per 0.1 s)")
       ->check(CLI::IsMember({"none", "failures", "all"}))
       ->capture_default_str();
   app.add_option("--duration", o.duration, "simulated time [s] (default: the file's)");

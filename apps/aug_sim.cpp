@@ -195,7 +195,9 @@ std::vector<RunRecord> run_all(const std::vector<sim::Scenario>& scenarios, cons
   const auto work = [&] {
     for (std::size_t i; !failed && (i = next++) < pairs.size();) {
       try {
-        runs[i] = run_one(*pairs[i].sc, pairs[i].name, out_dir, thin.value_or(pairs[i].sc->thin));
+        runs[i] = run_one(
+            *pairs[i].sc, pairs[i].name, out_dir,
+            sim::recording_thin(pairs[i].sc->loop.sample_time, thin.value_or(pairs[i].sc->thin)));
       } catch (...) {
         errors[i] = std::current_exception();
         failed = true;

@@ -123,8 +123,9 @@ inline std::unique_ptr<CLI::App> make_sim_cli(SimOptions& o) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app->add_option("--thin", o.thin,
-                  "write every N-th row of the traces (metrics use all rows); default: the "
-                  "scenario file's `thin` (1 unless it says, e.g. the hour-long missions)")
+                  "write every N-th row of the traces (1: every sample; the metrics always use "
+                  "every sample); default: the scenario file's `thin`, else one row per 0.1 s "
+                  "of simulated time")
       ->check(CLI::Range(1, 1000000));
   app->add_flag("--continue-past-envelope", o.continue_past,
                 "keep integrating after the first envelope exit until the state is no longer "
@@ -211,7 +212,7 @@ inline void prepare_run(sim::Scenario& sc, const std::filesystem::path& file, co
                                   " exceed the 255 of a file name; use a shorter file or "
                                   "controller name");
   }
-  check_trace_size(file, sc, o.thin.value_or(sc.thin));
+  check_trace_size(file, sc, sim::recording_thin(sc.loop.sample_time, o.thin.value_or(sc.thin)));
   warn_late_events(file, sc, warn);
 }
 

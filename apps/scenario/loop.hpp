@@ -15,7 +15,7 @@ inline constexpr long kMaxRk4Substeps = 1000;
 
 inline void read_loop(Section& top, sim::Scenario& sc) {
   sc.description = top.text("description", "");
-  sc.thin = static_cast<int>(top.whole("thin", 1, 1, 1000000));
+  if (top.has("thin")) sc.thin = static_cast<int>(top.whole("thin", 1, 1, 1000000));
   auto& loop = sc.loop;
   top.read_all(kLoopKeys, sc);
   // The cascade's outer (pitch, buoyancy) sample time: a whole multiple of sample_time; absent:

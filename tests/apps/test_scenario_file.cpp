@@ -658,10 +658,18 @@ TEST_CASE("scenario files: the [cvode] settings are read and checked, naming the
   }
 }
 
-TEST_CASE("scenario files: thin is the file's trace thinning, a whole number 1..1e6",
+TEST_CASE("scenario files: thin is the file's trace thinning, a whole number 1..1e6, else 10 Hz",
           "[apps][scenario]") {
-  CHECK(read_scenario_file(kFixtures / "minimal.toml").thin == 1);
+  // Absent: 0, one row per kRecordInterval of simulated time.
+  const aug::sim::Scenario minimal = read_scenario_file(kFixtures / "minimal.toml");
+  CHECK(minimal.thin == 0);
+  CHECK(aug::sim::recording_thin(1e-3, minimal.thin) == 100);
+  CHECK(aug::sim::recording_thin(0.25, minimal.thin) == 1);
+  CHECK(aug::sim::recording_thin(0.04, minimal.thin) == 3);
+  CHECK(aug::sim::recording_thin(1e-9, minimal.thin) == 1000000);
+  CHECK(aug::sim::recording_thin(1e-3, 7) == 7);
   CHECK(read_scenario_file(minimal_with_top("thin = 100")).thin == 100);
+  CHECK(read_scenario_file(minimal_with_top("thin = 1")).thin == 1);
   for (const char* bad : {"thin = 0", "thin = 2.5", "thin = 2000000", "thin = \"x\""}) {
     const auto p = minimal_with_top(bad);
     const std::string msg = error_reading(p);

@@ -48,12 +48,25 @@ struct CascadeSpec {
   control::CascadeParams<double> params{};  ///< [cascade.<name>]
 };
 
+/// The default recording interval of a trace [s] (10 Hz: a glider's fastest motion, the pitch
+/// transient, takes seconds).
+inline constexpr double kRecordInterval = 0.1;
+
+/// The trace's thinning for a run at `sample_time`: `thin` when it is > 0, else the samples of
+/// one kRecordInterval (at least 1).
+inline int recording_thin(double sample_time, int thin) {
+  if (thin > 0) return thin;
+  const double n = kRecordInterval / sample_time;
+  return n >= 1e6 ? 1000000 : (n > 1.5 ? int(n + 0.5) : 1);
+}
+
 struct Scenario {
   std::string name;
   std::string description;
-  /// Write every thin-th trace row unless aug_sim's --thin says otherwise (long missions: a
-  /// full-rate trace of hours is gigabytes); the metrics always use every sample.
-  int thin = 1;
+  /// Write every thin-th trace row unless aug_sim's --thin says otherwise; 0 (the default):
+  /// every kRecordInterval of simulated time (recording_thin). A full-rate trace of a 600 s run
+  /// at 1 ms is ~470 MB; the metrics always use every sample.
+  int thin = 0;
   GlideSpec initial{};       ///< the run starts in this trim of the plant (steady flight)
   double initial_depth = 0;  ///< ... at this depth z [m], down positive
   GlideSpec reference{};     ///< references (theta_d, m_b_d): this trim of the model, from t = 0
