@@ -33,6 +33,34 @@ function(aug_add_catch_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
+# The Python-driven tests run with the interpreter CMake finds (-DPython3_EXECUTABLE=... picks
+# another). Without one they are still registered, and fail saying so, rather than vanishing.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  # The figure tools' tests and apps_calibrate_field also need matplotlib and numpy.
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import matplotlib, numpy"
+                  RESULT_VARIABLE aug_python_plots OUTPUT_QUIET ERROR_QUIET)
+  if(NOT aug_python_plots EQUAL 0)
+    message(WARNING "${Python3_EXECUTABLE} has no matplotlib/numpy: tools_plot_* and "
+                    "apps_calibrate_field will fail (scripts/install-deps.sh --plots installs "
+                    "python3-matplotlib; -DPython3_EXECUTABLE=... picks another interpreter)")
+  endif()
+else()
+  message(WARNING "python3 not found: the Python-driven tests will fail until it is installed "
+                  "(scripts/install-deps.sh)")
+endif()
+
+# aug_add_python_test(<name> <script> [args...]): ctest runs `python3 <script> <args...>`.
+function(aug_add_python_test name script)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${script} ${ARGN})
+  else()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo
+                                  "python3 not found: install python3 (scripts/install-deps.sh)")
+    set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "python3 not found")
+  endif()
+endfunction()
+
 foreach(layer model control estimation sim apps tools package embedded capi cost)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})

@@ -67,26 +67,21 @@ if(TARGET aug_sim)
   endforeach()
   # Issue 16: too-big runs, one file from two runs, late events, messages, signals, concurrent
   # runs into one folder, a full disk, SIGKILL's leftovers (tests/apps/reliability.py; 77 = skipped).
-  if(EXISTS /usr/bin/python3)
-    foreach(case too_big same_stem late_event messages sigint sigterm concurrent full_disk sigkill hostile)
-      add_test(NAME apps_reliability_${case}
-               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability.py ${sim}
-                       ${sim_scratch}/reliability_${case} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures
-                       ${case})
-      set_tests_properties(apps_reliability_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
-                                                               LABELS reliability)
-    endforeach()
-  endif()
+  foreach(case too_big same_stem late_event messages sigint sigterm concurrent full_disk sigkill
+               hostile)
+    aug_add_python_test(apps_reliability_${case} ${CMAKE_CURRENT_SOURCE_DIR}/reliability.py ${sim}
+                        ${sim_scratch}/reliability_${case}
+                        ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures ${case})
+    set_tests_properties(apps_reliability_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                                                             LABELS reliability)
+  endforeach()
   # libFuzzer on the scenario reader and aug_sim's command line: tests/fuzz/Fuzz.cmake.
   include(${PROJECT_SOURCE_DIR}/tests/fuzz/Fuzz.cmake)
   aug_add_cli_test(apps_sim_help EXIT 0 STDOUT "--scenario" COMMAND ${sim} --help)
   # The shipped scenarios' metrics against the stored reference (tolerance in the script).
-  if(EXISTS /usr/bin/python3)
-    add_test(NAME apps_reference_metrics
-             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_metrics.py ${sim}
-                     ${sim_scratch}/reference)
-    set_tests_properties(apps_reference_metrics PROPERTIES TIMEOUT 600)
-  endif()
+  aug_add_python_test(apps_reference_metrics ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_metrics.py
+                      ${sim} ${sim_scratch}/reference)
+  set_tests_properties(apps_reference_metrics PROPERTIES TIMEOUT 600)
   # docs/aug_sim.md's table of trace columns is generated from the code (scripts/results.sh).
   add_test(NAME docs_trace_columns
            COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DDOC=${PROJECT_SOURCE_DIR}/docs/aug_sim.md
@@ -113,19 +108,17 @@ if(TARGET aug_sim)
   # aug_mc (issue 15): determinism over threads and shards, resume, refusals (monte_carlo.py).
   aug_add_catch_test(aug_tests_uncertainty test_uncertainty.cpp
                      LIBS tomlplusplus::tomlplusplus aug::cvode)
-  if(TARGET aug_mc AND EXISTS /usr/bin/python3)
+  if(TARGET aug_mc)
     foreach(case jobs shards resume refusals sim success)
-      add_test(NAME apps_mc_${case}
-               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo.py
-                       $<TARGET_FILE:aug_mc> ${sim} ${sim_scratch}/mc_${case} ${PROJECT_SOURCE_DIR}
-                       ${case})
+      aug_add_python_test(apps_mc_${case} ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo.py
+                          $<TARGET_FILE:aug_mc> ${sim} ${sim_scratch}/mc_${case}
+                          ${PROJECT_SOURCE_DIR} ${case})
       set_tests_properties(apps_mc_${case} PROPERTIES TIMEOUT 300)
     endforeach()
     if(TARGET aug_tune)
-      add_test(NAME apps_tune
-               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo.py
-                       $<TARGET_FILE:aug_mc> ${sim} ${sim_scratch}/tune ${PROJECT_SOURCE_DIR} tune
-                       $<TARGET_FILE:aug_tune>)
+      aug_add_python_test(apps_tune ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo.py
+                          $<TARGET_FILE:aug_mc> ${sim} ${sim_scratch}/tune ${PROJECT_SOURCE_DIR}
+                          tune $<TARGET_FILE:aug_tune>)
       set_tests_properties(apps_tune PROPERTIES TIMEOUT 300)
     endif()
   endif()
@@ -146,11 +139,8 @@ if(TARGET aug_calibrate)
   set(cal $<TARGET_FILE:aug_calibrate>)
   set(field_data ${PROJECT_SOURCE_DIR}/data/field/comet_2016.csv)
   set(field_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/field_fixtures)
-  if(EXISTS /usr/bin/python3)
-    add_test(NAME apps_calibrate_field
-             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_calibration.py ${cal})
-    set_tests_properties(apps_calibrate_field PROPERTIES TIMEOUT 300)
-  endif()
+  aug_add_python_test(apps_calibrate_field ${CMAKE_CURRENT_SOURCE_DIR}/check_calibration.py ${cal})
+  set_tests_properties(apps_calibrate_field PROPERTIES TIMEOUT 300)
   aug_add_cli_test(apps_calibrate_missing_column EXIT 1
     STDERR "missing column 'buoyancy_drive_cm3'"
     COMMAND ${cal} --data ${field_fixtures}/missing_column.csv)

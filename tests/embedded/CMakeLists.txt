@@ -37,11 +37,8 @@ find_program(AUG_QEMU_ARM qemu-system-arm)
 if(NOT AUG_QEMU_ARM)
   set(AUG_QEMU_ARM qemu-system-arm)  # run_qemu.py reports the skip
 endif()
-if(EXISTS /usr/bin/python3)
-  add_test(NAME embedded_qemu
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/firmware/aug_closed_loop.elf
-                   $<TARGET_FILE:embedded_closed_loop_host> --qemu ${AUG_QEMU_ARM} --timeout 300)
-  set_tests_properties(embedded_qemu PROPERTIES LABELS embedded TIMEOUT 400 SKIP_RETURN_CODE 77
-                                                FIXTURES_REQUIRED embedded_images)
-endif()
+aug_add_python_test(embedded_qemu ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.py
+                    ${CMAKE_CURRENT_BINARY_DIR}/firmware/aug_closed_loop.elf
+                    $<TARGET_FILE:embedded_closed_loop_host> --qemu ${AUG_QEMU_ARM} --timeout 300)
+set_tests_properties(embedded_qemu PROPERTIES LABELS embedded TIMEOUT 400 SKIP_RETURN_CODE 77
+                                              FIXTURES_REQUIRED embedded_images)
