@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.16)
 project(aug VERSION 0.1.0 DESCRIPTION "Sliding-mode pitch and buoyancy control for underwater gliders"
         LANGUAGES CXX)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(aug_trim aug_trim.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // aug_calibrate: fit the flight model's parameters to a glider's measured vertical speed and
 // validate them against an independent speed through water (docs/field-validation.md).
 //

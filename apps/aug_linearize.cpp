@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // aug_linearize: eigenvalues of the glider linearised at a steady glide: the mass-locked glider
 // and the zero dynamics of the paper's pitch law (theta held by the mass acceleration).
 #include <Eigen/Eigenvalues>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // aug_mc: Monte Carlo over a scenario file's [uncertainty] (docs/monte_carlo.md). Draw k's values
 // depend only on --seed and k, so any --jobs and any --shard split give the same rows;
 // `aug_mc merge` joins shards into the files one run writes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // aug_sim: closed-loop simulation of the glider scenarios, writing one CSV trace per
 // (scenario, controller) and a metrics table. See docs/aug_sim.md.
 #include <unistd.h>

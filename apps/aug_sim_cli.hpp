@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // aug_sim's command line: the options (SimOptions), their CLI11 definition and the checks of
 // their values that need neither the disk nor a simulation. aug_sim's main() and the CLI fuzzer

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // aug_trim: steady-glide trim of the glider for a glide angle and speed, printed as JSON.
 #include <cmath>
 #include <cstdio>

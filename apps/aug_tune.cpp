@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // aug_tune: automatic gain tuning of one cascade controller with NLopt (BOBYQA or Sbplx,
 // derivative-free, bounded), over a training set of Monte Carlo draws of the file's
 // [uncertainty] and/or scenario files; evaluated on held-out draws. docs/monte_carlo.md "aug_tune".

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Command-line parsing shared by the apps: CLI11 with the project's exit codes
 // (0 for --help/--version, 2 for any usage error, message and usage hint on stderr).

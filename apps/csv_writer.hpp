@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writing traces and metrics: numbers in the shortest form that reads back to the same double,
 // files written under a unique temporary name and renamed when complete (a failure, a signal or a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One Monte Carlo draw flown by one controller, its row of mc_runs.csv, and mc_summary.csv
 // computed from mc_runs.csv (so a merged set of shards gives the same summary as one run).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // aug_sim's checks of a whole command line, before the first simulation runs (issue 16): the
 // size of each trace, two runs writing one file, events after the end, and the message of a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading a scenario from a TOML file (format: docs/scenarios.md). Every key is checked:
 // a malformed file, an unknown key, or a value of the wrong type or range throws ScenarioError

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The text of a scenario file, made safe before the TOML parser sees it.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Interruption without leftovers: the temporary files being written are registered here, and
 // SIGINT / SIGTERM / SIGHUP remove them and end the process with 128 + the signal (130, 143, 129).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One TOML table of a scenario file and the keys it may hold (apps/scenario_file.hpp and the
 // sections aug_mc and aug_tune read): every value is checked, and anything the readers did not

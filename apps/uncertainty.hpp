@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Monte Carlo over a scenario (docs/monte_carlo.md): the [uncertainty] section's distributions,
 // drawn per draw from a stream that depends only on the seed S and the draw's index (so any

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Google Benchmark programs (option AUG_BUILD_BENCHMARKS; Debian: libbenchmark-dev).
 # scripts/bench.sh configures a Release build in build-bench, runs them and prints a table.
 find_package(benchmark REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Shared set-up of the benchmarks: the nominal scenario's controllers built in code (the values of
 // data/scenarios/nominal.toml) and a recorded closed-loop trajectory to feed the kernels, so that

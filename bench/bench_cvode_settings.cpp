@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The CVODE settings sweep of docs/benchmarks.md: the 60 s nominal scenario (cascade STW,
 // sampled, Ts = 1 ms) with each CVODE setting against the RK4 run of the same scenario: time
 // (median of interleaved repetitions), the ratio to RK4, and the agreement with RK4 (largest

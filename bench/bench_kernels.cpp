@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Micro-benchmarks of the library's inner loops, in double and float: the plant derivative, one
 // controller update (both channels) per structure and algorithm, one RK4 step of the plant.
 // Every iteration takes the next state of a recorded nominal run (bench_common.hpp), so the

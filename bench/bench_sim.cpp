@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Whole 60 s runs of data/scenarios/nominal.toml through sim::run (as aug_sim flies them, online
 // metrics included), per mode (sampled, continuous), integrator (rk4, cvode) and cascade
 // controller (stw, vgstw), without I/O: the recorder stores into a pre-reserved vector or only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The speed of light of a 60 s sampled cascade run (docs/benchmarks.md): a hand-written loop
 // with the same model in closed form (GliderModel::derivative), RK4 with the input held over each
 // 1 ms sample, and a pitch/mass/buoyancy law that needs the minimum of model work per sample, one

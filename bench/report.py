@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Prints the benchmark results of scripts/bench.sh as one Markdown table, with the targets.
 
 Usage: bench/report.py RESULTS_DIR   (kernels.json, sim.json: Google Benchmark JSON with

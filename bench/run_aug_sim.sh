@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # End-to-end timing of aug_sim with all of its CSV output:
 #   aug_sim --scenario nominal --out <tmp>   (both cascade controllers, 2 traces + metrics.csv)
 # Usage: bench/run_aug_sim.sh [AUG_SIM] [RUNS] [JSON_OUT]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The long-mission benchmark (issue 14): a 6-hour mission (21.6 million samples at Ts = 1 ms)
 # flown by one controller (vgstw) with a thinned trace streamed to disk, in two cascade set-ups:
 # bench/mission_6h.toml (every loop at 1 ms, as the shipped sawtooth) and mission_6h_4hz.toml

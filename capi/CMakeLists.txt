@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The C interface: a small static library over the header-only C++ controllers (float).
 add_library(aug_c STATIC aug_c.cpp)
 add_library(aug::c ALIAS aug_c)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The C interface (include/aug/aug_c.h): thin wrappers that placement-new the float C++
 // controllers into caller-owned storage. Nothing allocates and nothing throws: every C++ call
 // used here is noexcept.

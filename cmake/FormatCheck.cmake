@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DCLANG_FORMAT=... -DSOURCE_DIR=... -P FormatCheck.cmake
 # Fails when any C/C++ file in the project differs from what clang-format would write.
 file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR}

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DCMD="prog|arg|..." -DEXPECT_RC=N [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex] -P RunExpect.cmake
 # Runs a command and fails unless its exit code and output match exactly what is expected.
 string(REPLACE "|" ";" CMD "${CMD}")

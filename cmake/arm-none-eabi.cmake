@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CMake toolchain file: bare-metal Cortex-M4F (single-precision FPU, hard-float ABI) with the
 # Debian arm-none-eabi toolchain (gcc-arm-none-eabi, libnewlib-arm-none-eabi,
 # libstdc++-arm-none-eabi-newlib, binutils-arm-none-eabi).

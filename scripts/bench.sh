@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Build and run the benchmarks of bench/ in a Release build (build-bench), time aug_sim end to end,
 # and print one table with the targets.
 # Usage: scripts/bench.sh [--repetitions N] [--runs N] [--filter REGEX]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Reformat every C/C++ source of the project in place with clang-format 14 (.clang-format).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Open-ended, randomly seeded fuzzing of the scenario reader and aug_sim's command line (the
 # ctest label `explore`; the test command runs only the deterministic label `fuzz`).
 # Usage: scripts/fuzz.sh [SECONDS] [scenario|cli|all]     (default: 600 all)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Install the Debian packages aug needs, only those missing (idempotent).
 # Usage: scripts/install-deps.sh [--plots] [--embedded] [--bench] [--fuzz]
 #   --plots     also python3-matplotlib (the figure tool)

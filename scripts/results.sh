@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Regenerate docs/results.md (metrics tables of both structures, RK4 and CVODE), the figures
 # in docs/figures/ and the trace-column table of docs/aug_sim.md from fresh aug_sim runs.
 # Usage: scripts/results.sh (after scripts/run.sh built)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The "Slocum-like actuators" section of docs/results.md (scripts/results.sh calls it): the
 # paper's idealised actuators against the servo drives of docs/actuators.md, both algorithms.
 # Usage: scripts/results_actuators.sh AUG_SIM OUTDIR   (traces into OUTDIR, Markdown to stdout)

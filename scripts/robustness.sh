@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The robustness section of docs/results.md (scripts/results.sh includes it): success rates of
 # the STW, VGSTW and variable-gain cascades over the Monte Carlo of data/mc/robustness.toml,
 # shipped gains against gains tuned by aug_tune, on the same held-out draws.

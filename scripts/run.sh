@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Set up and run the main job: install missing packages, build, run every shipped scenario with
 # the default (cascade) structure into out/, reproduce the paper's single-loop law into out/paper/
 # (it leaves the envelope, as documented), and draw the figures of both.

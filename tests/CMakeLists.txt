@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Convert gliderflight's data/gliderflight_data.npy (smerckel/gliderflight, MIT) to the
 documented CSV data/field/comet_2016.csv (every sample kept; units in the header).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """The field validation of the flight model (docs/field-validation.md): run aug_calibrate on the
 shipped Slocum record with the documented fit, draw the figures and print the results section.
 

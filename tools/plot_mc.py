@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Figures of an aug_mc folder (docs/monte_carlo.md): the success rate against each drawn
 variable (10 equal-count bins, one line per controller) and histograms of the metrics.
 

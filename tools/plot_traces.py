@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Turn the CSV traces written by aug_sim into figures (PNG by default).
 
 Reads DIR/metrics.csv (one row per run: its `scenario` and `controller` name the trace

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [actuators]: the limits the cascade commands within, the drives (model = "servo",
 // docs/actuators.md), and the check that a glide's trim is within their reach

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [controllers.<name>] (the paper's single loop) and [cascade.<name>] (the cascade), each loop's
 // algorithm and gains (docs/scenarios.md).

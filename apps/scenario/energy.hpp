@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [energy]: the consumers' parameters (docs/scenarios.md; defaults: typical values).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [envelope]: the flight envelope a run must stay inside (aug/sim/envelope.hpp).
 

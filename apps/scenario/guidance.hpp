@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [stall] (speed_fraction, time) and [guidance] (vertical-speed guidance; off unless given).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [initial] (the plant's trim the run starts in, and its depth) and [reference] (the model's trim
 // the controllers are asked for, clip, and the pitch shaping keys).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The scenario file's keys (docs/scenarios.md), one row per key: the TOML key, the name its
 // validator reports in Error::field, and the field it fills. The readers read through these rows

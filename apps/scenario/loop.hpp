@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The top-level keys (thin, duration, sample times, mode, integrator, rk4_substeps), [cvode], and
 // the checks of the whole loop once every section is read.

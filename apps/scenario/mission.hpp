@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [mission]: a sawtooth of yos, each leg a steady glide of the plant and the model within the
 // actuators (docs/scenarios.md); bad input refused naming the key.

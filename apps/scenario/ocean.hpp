@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [ocean]: the water's density in depth and time, the hull's volume, the vertical water velocity,
 // the horizontal current and the surface waves (docs/scenarios.md); absent: still water of density

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [plant], [model] (GliderParameters, kGliderParameterFields) and [[events]] (parameter changes).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // [sensors] (seed, estimator, one table per measured quantity) and [disturbance] (the paper's
 // matched disturbance).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Umbrella header: the embedded-grade core (model, control and estimation). Eigen + standard
 // library only, no heap, no exceptions in update(). The simulation layer (aug/sim/...) and the host

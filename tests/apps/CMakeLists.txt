@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # End-to-end tests of the command-line tools: exit codes and output.
 if(NOT TARGET aug_trim)
   return()

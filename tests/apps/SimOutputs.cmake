@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DAUG_SIM=<aug_sim> -DWORK=<scratch folder> -DCASE=<outputs|unwritable|rename_fails> -P SimOutputs.cmake
 # End-to-end checks of what aug_sim writes: the files, their header and rows, the exit code,
 # determinism, nothing written when the output folder is refused, no leftover *.partial files.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DAUG_SIM=<aug_sim> -DDOC=<docs/aug_sim.md> -P TraceColumnsDoc.cmake
 # The table of trace columns in the docs is the code's: the block between
 # <!-- trace-columns:begin --> and <!-- trace-columns:end --> must equal `aug_sim --list-columns`

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """The shipped scenarios' metrics against the stored reference (tests/apps/reference/).
 
 Usage: check_reference_metrics.py AUG_SIM WORKDIR [--update]

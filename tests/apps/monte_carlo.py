@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """aug_mc end to end (docs/monte_carlo.md): usage: monte_carlo.py AUG_MC AUG_SIM SCRATCH SOURCE CASE.
 
 Cases: jobs (J=1 vs J=2 byte-identical), shards (3 shards merged == unsharded), resume (an

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """End-to-end reliability checks of aug_sim (issue 16), one CASE per ctest:
     reliability.py <aug_sim> <scratch dir> <fixtures dir> <case>
 Exit 0 pass, 1 fail, 77 skipped (e.g. no permission to mount a tmpfs)."""

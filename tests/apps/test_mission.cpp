@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Missions (issue 14): the shipped sawtooth flies its yos with both algorithms and both plant
 // integrators, each leg's glide angle on its reference after the transient; bad [mission] input
 // is refused naming the key.

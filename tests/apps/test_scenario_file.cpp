@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "../../apps/scenario_file.hpp"
 
 #include <unistd.h>

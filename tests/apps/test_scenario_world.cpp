@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scenario reader's world sections: [ocean] (issue 13).
 #include <unistd.h>
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "../../apps/uncertainty.hpp"
 
 #include <catch2/catch.hpp>

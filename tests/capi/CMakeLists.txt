@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The C interface (capi/): only when the library is built (AUG_BUILD_C_API).
 if(NOT TARGET aug_c)
   return()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The C interface against the C++ controllers it wraps: the same states and references through
 // CascadeController<float> / SingleLoopController<float> (parameters built here from the C++
 // API, independently of capi/aug_c.cpp) and through aug_c.h must give bit-identical commands,

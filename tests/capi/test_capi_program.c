@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /* A C99 autopilot's view of the aug C interface: trim, init errors, the first commands from a
  * pitch below the reference, held outputs on a NaN state and a bad dt, fault latch and reset.
  * Exit 0 when every check passes; each failure is printed. */

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One RK4 step of the glider model with a held input: the control tests' plant (the project's
 // stepper, aug/sim/rk4.hpp, on the model's derivative).

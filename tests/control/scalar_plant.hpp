@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Test bench for the generic algorithms: the scalar plant s_dot = u + d(t) + rho1(t, s), with
 // the matched perturbation d(t) = A sin(omega t), |d_dot| <= L = A omega.

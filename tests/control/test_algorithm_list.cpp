@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The run-time algorithm choice (SuperTwistingAlgorithm) is driven by one list, AlgorithmList:
 // every test here iterates over it, so a new algorithm in the list is tested without a new test
 // (only sample_params() below needs its parameters).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The command-filter compensation of the cascade (docs/cascade.md): no steady limit cycle on the
 // glider model (nominal, matched disturbance, hydrodynamics x1.3), xi at a jammed mass, k_xi
 // validation, float. Plant: GliderModel::derivative, RK4 with the command held over the sample.

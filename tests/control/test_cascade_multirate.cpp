@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Multi-rate cascade (docs/cascade.md "Multi-rate"): the outer pitch loop, the buoyancy loop and
 // xi run at every N-th update and hold r_c, u_b and xi in between; the command filter and the
 // inner mass loop run at every update; N = 1 is the single-rate controller, bit for bit.

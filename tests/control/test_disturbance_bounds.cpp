@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // State-dependent perturbation bounds of the cascade's variable-gain loops
 // (aug/control/disturbance_bound_model.hpp, docs/control.md "State-dependent bounds"): the bounds
 // and the gains follow the state as predicted, in the sampled and the continuous form; an

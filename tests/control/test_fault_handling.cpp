@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A non-finite s, a non-finite or non-positive dt (and invalid variable-gain bounds) keep the
 // state, hold the last valid output and raise the fault flag.
 

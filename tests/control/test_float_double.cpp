@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // float and double give the same closed loop on a short run (the float build is what a
 // microcontroller runs).
 

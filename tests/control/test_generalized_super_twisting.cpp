@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Generalised super-twisting with constant gains (the paper's "VGSTW" of Table 3).
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The glider controllers on the glider model: the sign of the paper's pitch law (corrected),
 // the cascade, actuator limits with conditional integration, validation, faults, the continuous
 // form, float vs double. Plant: GliderModel::derivative, RK4 with the command held over dt.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The glider controllers' update() and continuous() never allocate: a counting global operator
 // new armed only around the calls under test, and Eigen's own malloc guard. Own executable, so
 // the replacement does not affect other tests.

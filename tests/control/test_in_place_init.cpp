@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // init(Params) -> Status: the controllers built in existing storage (MCU start-up) behave as
 // create()'s, and a refused parameter set leaves the controller as it was.
 #include <catch2/catch.hpp>

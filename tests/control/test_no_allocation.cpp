@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // update() and continuous() never allocate: a counting global operator new, armed only around
 // the calls under test. Own executable, so the replacement does not affect other tests.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Output limits and anti-windup: conditional integration and the bound on |z|.
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // PitchReferenceShaper: its bounds, no overshoot, the linear triple pole, validation, faults,
 // float; and on the glider with the designed cascade: the angle of attack on the paper's
 // manoeuvre and on +-40 deg reversals with the plant's hydrodynamics x0.7..1.3.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sign with sign(0) = 0, and phi1, phi2 of the generalised super-twisting (Eqs. 47-48).
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Classic super-twisting: validation, finite-time convergence, the O(h^2) sampled accuracy of
 // explicit Euler, and the implicit closed form of docs/control.md.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Variable-gain super-twisting (Davila, Moreno & Fridman 2010): the gain formulas, the Lyapunov
 // condition at random samples, and finite-time convergence with time-varying bounds.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "aug/control/vertical_speed_guidance.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The variable-gain cascade of data/scenarios/variable_gain_disturbance.toml [cascade.vgsta]:
 // DMF design constants in every loop, state-dependent bounds of the paper's delta1, delta2 in the

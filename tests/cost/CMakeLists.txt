@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The long tests' run times in seconds (the slower of the Release and the ASan+UBSan pass on an
 # idle core, rounded up), as ctest COST: a first `ctest -j` (no Testing/Temporary/CTestCostData.txt
 # yet, as in a clean clone) then starts them first instead of finding one of them last, alone on

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # embedded_firmware: the float controllers in a bare-metal Cortex-M4F image (firmware/), built
 # with cmake/arm-none-eabi.cmake in a sub-build; fails on any heap or exception machinery in the
 # image and prints its size and stack use (check_firmware.cmake).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # ctest embedded_firmware: build the bare-metal Cortex-M4F image of tests/embedded/firmware with
 # cmake/arm-none-eabi.cmake, refuse heap and exception machinery in it, report its size and stack.
 #

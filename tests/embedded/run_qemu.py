@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """ctest embedded_qemu: the closed-loop image (firmware/closed_loop.cpp) run on an emulated
 Cortex-M4F (QEMU mps2-an386, semihosting output, -icount shift=0), compared with the host build
 of the same source; prints the instructions per control update.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 aug_add_catch_test(aug_tests_estimation test_glider_ekf.cpp)
 
 # The counting allocator (tests/support) replaces the global operator new: its own executable.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // GliderEkf against the true glider (the model stepped by RK4 at 10 ms): a steady dive, a pitch
 // oscillation driven by a sinusoidal mass acceleration, and the dive-to-climb inflection flown
 // by the designed cascade on the TRUE state. The filter runs at 10 Hz on noisy pitch, pitch

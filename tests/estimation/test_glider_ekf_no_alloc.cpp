@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // GliderEkf::create, predict() and correct() never allocate: a counting global operator new
 // armed only around the calls under test, and Eigen's own malloc guard. Own executable, so the
 // replacement does not affect other tests.

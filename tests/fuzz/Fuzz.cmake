@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The libFuzzer harnesses (tests/fuzz/*.cpp), built with clang++ -fsanitize=fuzzer,address,undefined
 # (toml++ and CLI11 are header-only, so the parsers are instrumented too) as part of the build
 # (target aug_fuzzers), and two kinds of test:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DEXE=<harness> -DWORK=<dir> -DSEEDS=<globs> -DMAX_LEN=<n> -DSEED=<s>
 #       (-DRUNS=<n> | -DSECONDS=<n>) -P RunFuzz.cmake
 # Runs a libFuzzer harness built by tests/fuzz/Fuzz.cmake from a fresh copy of the seed corpus

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer harness for aug_sim's command line: the input is split into argv words
 // (at NUL bytes when it has any, else at whitespace) and parsed by the very CLI11 definition
 // aug_sim uses (apps/aug_sim_cli.hpp), then checked as aug_sim checks it before running: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer harness for the scenario reader: any input must either read or be refused
 // with a ScenarioError; a crash, a sanitizer report, another exception, a leak or a hang is a bug.
 // Built by tests/fuzz/Fuzz.cmake with clang -fsanitize=fuzzer,address,undefined and run by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reproducible random glider states inside the model's valid region, for property tests.
 #include <random>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Install the project to a temporary prefix and build a consumer against find_package(aug).
 add_test(NAME package_install_and_consume
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sim-layer tests, one executable. Add generic sources to the first list; the CVODE tests need
 # the aug::cvode target, which exists only with AUG_WITH_SUNDIALS=ON (test_second_plant.cpp has
 # a CVODE case compiled when AUG_TEST_WITH_CVODE is 1).

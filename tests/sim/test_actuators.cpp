@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The servo actuators of the plant (aug/sim/actuators.hpp): drive speed, deadband, backlash,
 // pump on/off, rate vs depth, tank range.
 #include "aug/sim/actuators.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "aug/sim/glider_plant.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "aug/sim/cvode_stepper.hpp"
 
 #include <catch2/catch.hpp>

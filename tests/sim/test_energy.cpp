@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The energy bookkeeping (aug/sim/energy.hpp) against hand calculations.
 #include <catch2/catch.hpp>
 #include <cmath>

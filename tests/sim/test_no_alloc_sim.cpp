@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // No heap allocation inside the simulation loop (sim::simulate), for sampled RK4, continuous RK4
 // and sampled CVODE runs. Its own executable: it replaces the global operator new/delete with
 // counting versions and, on glibc without AddressSanitizer, also malloc/calloc/realloc (SUNDIALS

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "aug/sim/ocean.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "aug/sim/rk4.hpp"
 
 #include <catch2/catch.hpp>

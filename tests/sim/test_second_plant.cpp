@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A second plant through the same closed loop and recorder: a damped pendulum with its own
 // state, input, reference, world (disturbance torque, an inertia event, envelope) and trace row,
 // flown by aug::sim::simulate and written by aug::apps::CsvTraceWriter. Nothing of the glider is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "aug/sim/sensors.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A mission's whole-run metrics (aug/sim/yo_log.hpp YoLog::apply_to, metrics.hpp): the worst leg,
 // the sums over every yo, never the last leg's alone; the single-manoeuvre metrics become NaN.
 #include <catch2/catch.hpp>

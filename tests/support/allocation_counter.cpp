@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Counting replacements of the global allocation functions, for the no-allocation tests: every
 // form of operator new/delete and, on glibc without AddressSanitizer, malloc/calloc/realloc
 // (SUNDIALS is C and allocates with malloc, which a counting operator new never sees). Link this

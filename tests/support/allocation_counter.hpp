@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Counting the heap allocations of a piece of code (tests/support/allocation_counter.cpp replaces
 // the global allocator; link it only into no-allocation test executables).

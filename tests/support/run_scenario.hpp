@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One recorder type for the tests that fly whole scenarios: aug::sim::run is a template on its
 // recorder, so every lambda passed to it compiles the whole simulation again (both structures,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scratch files of a test process: every path is inside one folder of this process,
 // <tmp>/aug_test.<pid>/ (ctest runs test cases in parallel processes), which is removed with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The figure tool (tools/plot_traces.py) is Python: run its unittest suite with the interpreter
 # CMake found (tests/CMakeLists.txt; python3-matplotlib comes from scripts/install-deps.sh --plots,
 # which scripts/test.sh runs).

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Tests for tools/plot_mission.py: the three mission figures from a synthetic aug_sim folder, and
 the refusals (no yos.csv, a trace without the mission columns, an unknown scenario).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Tests for tools/plot_traces.py: runs the tool on synthetic aug_sim output and on broken input.
 
 Run directly (/usr/bin/python3 tests/tools/test_plot_traces.py) or through CTest (tools_plot_traces).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* aug C interface: the sliding-mode pitch/buoyancy controllers of the aug C++ library for C
  * autopilots (C99). Single precision, caller-owned storage: nothing here allocates, throws or
  * keeps global state. Units SI, angles in radians. Link the static library aug_c (CMake target

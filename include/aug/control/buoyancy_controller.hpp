@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's net-buoyancy channel (Eqs. 36, 40): s2 = m_b - m_b_d (= m_em - m_em_d),
 // u_b = m_b_d_dot + v, with v the super-twisting output for s2 (input gain +1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A pitch structure that works on this glider (docs/cascade.md): the outer sliding loop on
 //   s1 = c1 e1 + e1_dot

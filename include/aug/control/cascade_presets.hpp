@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Parameter presets of the cascade structure (docs/cascade.md).
 

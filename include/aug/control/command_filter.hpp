@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Second-order command filter with a rate limit: turns the outer loop's moving-mass position
 // command r_c (continuous, but not Lipschitz) into a reference r_ref that is twice

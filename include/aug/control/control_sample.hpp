@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What one evaluation of a two-channel structure (SingleLoopController, CascadeController)
 // returns: the commands, what a trace shows, whether this sample was held and whether a fault

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // State-dependent perturbation bounds for the variable-gain super-twisting algorithm
 // (Davila, Moreno & Fridman 2010; variable_gain_super_twisting.hpp), for a loop of the glider:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Generalised super-twisting algorithm with constant gains (Moreno & Osorio 2008), which is the
 // paper's "VGSTW" as printed (Eqs. 47-48, Table 3 with k1 = gamma_i1, k2 = gamma_i2,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Output limits and anti-windup for the super-twisting algorithms (docs/control.md,
 // "Actuator saturation"): the output v is clamped to [v_min, v_max], the integral z is not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's gains: Table 3 of Mat-Noh et al. (2021), the VGSTW and STW gain rules
 // (docs/control.md), and the paper's single-loop structure with those gains.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's pitch channel (Eqs. 35, 39, 41-44 with the sign corrected; docs/control.md):
 //   s1 = c1 e1 + e1_dot,  e1 = theta - theta_d,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Pitch reference shaping: turns a step (or any piecewise-constant target) in theta_d into a
 // smooth theta_d(t) with theta_d_dot and theta_d_ddot, the PitchReference the pitch loops track.

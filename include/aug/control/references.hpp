@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the controllers are asked to track, and the disturbance a "known disturbance" controller
 // is told about.

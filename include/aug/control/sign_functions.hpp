@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The nonlinear injection terms of the super-twisting family (docs/control.md,
 // "The algorithms"; paper Eqs. 41-42 and 47-48):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's control structure: one sliding loop per channel, the pitch loop commanding the
 // moving-mass acceleration w1 directly (PitchController) and the buoyancy loop the ballast rate

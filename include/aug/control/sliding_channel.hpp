@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One sliding-mode channel: a super-twisting algorithm whose output limits are recomputed every
 // sample (an actuator limit on u_eq + v is a limit on v that moves with u_eq), with a sticky

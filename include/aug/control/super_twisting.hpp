@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Classic super-twisting algorithm, STW (Levant 1993; paper Eqs. 41-42 with p = 1/2):
 //   v = -k1 |s|^(1/2) sign(s) + z,   z_dot = -k2 sign(s),   for  s_dot = v + d(t), |d_dot| <= L.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Run-time choice of one of the super-twisting algorithms (STW, generalised, variable gain), for
 // controllers whose algorithm is picked by configuration. No heap, no virtuals, no exceptions:

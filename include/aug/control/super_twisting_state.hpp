@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the three super-twisting controllers share: the integral state z, the last output, the
 // fault flag, the output limits, and the two discretisations. Written once, in the generalised

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Variable-gain super-twisting algorithm (Davila, Moreno & Fridman, ACC 2010) for
 //   s_dot = -k1(t,x) phi1(s) + x2 + rho1,   x2_dot = -k2(t,x) phi2(s) + rho2,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Vertical-speed guidance (docs/cascade.md, "Guidance"): the outer loop a glider pilot flies. It
 // holds the depth rate z_dot (down positive) at its command by moving the buoyancy loop's ballast

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Host-side helpers: turn an aug::Error into a message, or into an exception.
 // Not for embedded targets (uses std::string and exceptions).

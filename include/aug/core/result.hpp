@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Result<T>: a value or an Error, for design and validation functions that must also build
 // without exceptions (microcontroller targets). Apps turn an Error into text with

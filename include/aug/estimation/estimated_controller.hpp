@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A control structure flying on an estimate: each sample the EKF (aug/estimation/glider_ekf.hpp)
 // is corrected with what the sensors measured, the structure (e.g. the cascade) computes its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // GliderEkf: an extended Kalman filter on the glider model (docs/estimation.md). It estimates
 // the hull velocities v1, v3, which a glider without a Doppler log does not measure, from pitch,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Which steady glides the actuators can hold: a trim (aug/model/trim.hpp) is within reach when its
 // moving-mass position is inside the commanded rail and its ballast inside the tank; and the glide

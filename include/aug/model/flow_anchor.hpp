@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The flow (GliderModel::flow: sin/cos(theta), alpha, V) of a sequence of nearby states, e.g. the
 // samples of a flight and their RK4 stages, with libm only now and then: while a state is near

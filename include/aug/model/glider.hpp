@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The longitudinal glider plant with a moving mass under acceleration input (docs/model.md).
 // Stateless: every function is a const function of (t, x, u); the parameters are its only data.

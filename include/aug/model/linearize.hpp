@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Linearisation around a trim: numerical Jacobians of the mass-locked glider and of the pitch
 // law's zero dynamics (docs/model.md "Linearisation"). The zero dynamics show the paper law's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Physical parameters of the longitudinal glider model (Graver's sample glider), SI units.
 // Sources and the corrections to the paper's Table 2 are listed in docs/model.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The pitch acceleration at w1 = 0 and its sensitivity to the moving-mass position,
 //   D = d omega2_dot / d r_p1,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The flight model of a glider whose pitch is imposed (the field-data flight model, docs/model.md
 // "Prescribed pitch"): theta, omega2 and omega2_dot are given (from a measured pitch history), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The lift/drag polar in the Slocum literature's non-dimensional form (Merckelbach et al. 2019,
 // after Graver 2005) and its conversion to Graver's dimensional K coefficients (docs/model.md,

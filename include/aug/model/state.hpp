@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // State and input vectors of the longitudinal glider (the paper's Eqs. 22-23), plus the glide
 // path (x, z) appended so traces show where the glider goes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The steady-state glide relations for a given pitch (the steady flight model of the glider
 // literature, docs/model.md "Steady glide at a given pitch"): the trim's balance of lift, drag and

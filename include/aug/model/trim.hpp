@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Steady glide (trim) for a desired glide-path angle xi_d and speed V_d (docs/model.md, "Trim").
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The glider's actuators as part of the simulated world (docs/actuators.md). "ideal": the
 // controller's commands [w1, u_b] act on the plant as they are (the paper's idealisation, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The closed loop: a control structure flying a simulated plant, for any plant that models the
 // concept below (the glider's is aug/sim/glider_plant.hpp; tests fly a pendulum through the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Named columns of any row type: `Columns<Row>::list` (name, unit, meaning, accessor) is what a
 // recorder writes (apps/csv_writer.hpp), for the glider's TraceRow (aug/sim/trace.hpp) or any

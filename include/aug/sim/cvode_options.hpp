@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Options of the CVODE stepper (aug/sim/cvode_stepper.hpp), kept apart so that scenario data can
 // hold them without including SUNDIALS.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The sampled loop's plant integrator backed by CVODE: one CVodeReInit per control sample, so
 // CVODE only ever sees the smooth plant with a held input (never sign()).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // CvodeStepper<N>: SUNDIALS CVODE (6.4, double precision) behind the same system shape as Rk4:
 // `sys(const State& x, State& dxdt, double t)` with State = Eigen::Matrix<double, N, 1>.

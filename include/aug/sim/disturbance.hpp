@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's matched disturbances (Results section), part of the simulated world, never of the
 // controller: delta1 = a1 theta sin(omega t) adds to w1 [m/s^2], delta2 = a2 m_b sin(omega t)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The energy bill of a run (docs/model.md "Energy"): what the buoyancy pump, the moving-mass drive
 // and the hotel load draw from the battery, accumulated from consecutive trace rows (sim layer:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The glider's envelope: the region where the model is valid. A run that leaves it is stopped
 // (or, on request, flagged and continued) with the time and the reason, instead of writing

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The simulated glider as a plant of the closed loop (aug/sim/closed_loop.hpp): the corrected
 // model (aug/model/glider.hpp) in a world with the paper's matched disturbances, parameter events

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Performance numbers of one glider run (docs/metrics.md defines them), computed online from the
 // trace rows as they are produced: nothing but a window of the last `tail_window` seconds is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A mission: the sawtooth a glider flies for hours (docs/scenarios.md [mission]). The inflection
 // logic is part of the simulation, not of the controller: on the true depth, a dive at xi_d, V_d

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one table of names of every enumeration a user can choose: the scenario reader parses them,
 // aug_sim's --help lists them, error messages quote them and the metrics/trace files print them.

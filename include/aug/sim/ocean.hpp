@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The ocean the plant flies in (part of the simulated world, never of the controller; equations
 // in docs/model.md, "Ocean"): the water density as a function of depth and time, the hull's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The flight-model mode of the plant (docs/model.md "Prescribed pitch"; docs/field-validation.md):
 // the glider's translational dynamics (v1, v3, x, z) driven by a measured pitch history and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Rk4<State>: the classic fixed-step fourth-order Runge-Kutta stepper (the Simulink-style
 // reproduction of the continuous closed loop, docs/control.md "Discretisation and

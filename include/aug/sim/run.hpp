@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one scenario runner: trim -> reference -> controller -> closed loop -> metrics, for one
 // named controller of a scenario. aug_sim, the tests, the benchmarks and the no-allocation test

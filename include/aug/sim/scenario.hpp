@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A scenario as data: where the glide starts, what it is asked to do, the world it flies in and
 // the controllers to compare (read from data/scenarios/*.toml by the apps).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the controller receives of the glider's state: per measured quantity a bias, seeded
 // Gaussian noise, quantisation and a delay in samples, part of the simulated world (not the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One row of a glider simulation trace and the one declaration of its columns (name, unit,
 // meaning, accessor): the CSV header and rows, `aug_sim --list-columns`, the docs table and the

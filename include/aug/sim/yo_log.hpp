@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Per-yo statistics of a mission (the rows of yos.csv, docs/metrics.md "Per yo"), accumulated
 // online from the trace rows (leg, yo and energy columns set by the mission runner). One YoStats

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Bare-metal Cortex-M4F image around the float controllers. Configured only with the toolchain
 # file, by tests/embedded/check_firmware.cmake (ctest: embedded_firmware):
 #   cmake -S tests/embedded/firmware -B <dir> -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake

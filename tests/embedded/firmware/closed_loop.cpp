@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The closed loop on the target: a float glider plant (GliderModel<float>, held commands,
 // integrated by the host's Rk4) flown by each float structure in turn, from the -25 deg dive
 // trim to the +25 deg climb trim (shaped pitch reference, ballast step), Ts = 10 ms for 30 s.

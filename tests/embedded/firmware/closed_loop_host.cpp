@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The host build of closed_loop.cpp (the same source): output to stdout, no counter.
 #include <cstdint>
 #include <cstdio>

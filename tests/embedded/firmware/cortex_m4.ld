@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Minimal Cortex-M4F memory map for the aug firmware check: 256 KiB flash, 64 KiB RAM
    (STM32F4-like addresses). The stack grows down from the top of RAM; no heap. */
 ENTRY(Reset_Handler)

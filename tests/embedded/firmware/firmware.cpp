@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A bare-metal autopilot loop around the float controllers and the state estimator: both
 // structures are created once at start-up with the nominal glider model (Table 3 gains for the
 // paper's single loop, the nominal scenario's VGSTW gains for the cascade), the EKF with its

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Output sections shared by cortex_m4.ld (the size/stack image) and mps2_an386.ld (the emulated
    image); each defines MEMORY (FLASH, RAM), _estack and _min_stack_size, then includes this. */
 SECTIONS

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Target side of closed_loop.cpp under QEMU (mps2-an386, Cortex-M4F): output and exit through
 // Arm semihosting (bkpt 0xAB: SYS_WRITE0, SYS_EXIT; QEMU -semihosting-config enable=on), the
 // SysTick as the counter (free-running from the core clock, see startup.c), and a calibration of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Minimal Cortex-M4F startup for the firmware check (linked with -nostartfiles): vector table,
 // Reset_Handler (FPU on, .data copied, .bss zeroed, static constructors run, main called) and a
 // SysTick handler that paces the control loop. No C library start-up code, no heap.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.16)
 project(aug_consumer LANGUAGES CXX)
 find_package(aug CONFIG REQUIRED)

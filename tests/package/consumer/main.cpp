@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A downstream project using the installed package: compute a trim and check it is steady.
 #include <aug/aug.hpp>
 #include <cstdio>
