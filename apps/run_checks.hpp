@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// aug_sim's checks of a whole command line, before the first simulation runs (issue 16): the
+// aug_sim's checks of a whole command line, before the first simulation runs: the
 // size of each trace, two runs writing one file, events after the end, and the message of a
 // mode / integrator conflict naming where each came from. Each throws std::invalid_argument
 // (exit 2) or warns on a stream.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Whole-process targets of issue 17 (docs/benchmarks.md "Speed of light"):
+# Whole-process targets (docs/benchmarks.md "Speed of light"):
 #  1. `aug_sim --scenario nominal --controller stw --thin 1000` against the process of the
 #     speed-of-light loop (`aug_bench_speed_of_light --process`, same 60 s, every 1000th row
 #     written): medians of RUNS interleaved runs, their ratio (target <= 2);

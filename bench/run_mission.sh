@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The long-mission benchmark (issue 14): a 6-hour mission (21.6 million samples at Ts = 1 ms)
+# The long-mission benchmark: a 6-hour mission (21.6 million samples at Ts = 1 ms)
 # flown by one controller (vgstw) with a thinned trace streamed to disk, in two cascade set-ups:
 # bench/mission_6h.toml (every loop at 1 ms, as the shipped sawtooth) and mission_6h_4hz.toml
 # (the pitch and buoyancy loops at 0.25 s, the mass servo at 1 ms, as nominal_4hz). Prints the wall

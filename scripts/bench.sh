@@ -43,7 +43,7 @@ common=(--benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true
 "$build/bench/aug_bench_sim" "${common[@]}" --benchmark_out="$results/sim.json"
 if [ -z "$filter" ]; then
   bench/run_aug_sim.sh "$build/apps/aug_sim" "$runs" "$results/aug_sim.json"
-  # Issue 15: 1000 draws x 2 controllers of the Monte Carlo manoeuvre (60 s, Ts = 1 ms), no
+  # aug_mc: 1000 draws x 2 controllers of the Monte Carlo manoeuvre (60 s, Ts = 1 ms), no
   # traces, on 2 threads; target <= 60 s wall on 2 cores (CPU time / 2 is the idle-machine wall).
   mc_out=$(mktemp -d)
   TIMEFORMAT='%R s wall, %U s user CPU'
@@ -52,14 +52,14 @@ if [ -z "$filter" ]; then
   echo "aug_mc 1000 draws x 2 controllers: $mc_time (target <= 60 s wall on 2 cores)"
   rm -rf "$mc_out"
   echo
-  echo "== speed of light (issue 17; docs/benchmarks.md)"
+  echo "== speed of light (docs/benchmarks.md)"
   "$build/bench/aug_bench_speed_of_light" 11 | tee "$results/speed_of_light.txt"
   bench/process_ratio.sh "$build/apps/aug_sim" "$build/bench/aug_bench_speed_of_light" "$runs" |
     tee -a "$results/speed_of_light.txt"
   echo
   echo "== CVODE settings against RK4 (docs/benchmarks.md)"
   "$build/bench/aug_bench_cvode_settings" "$reps" | tee "$results/cvode_settings.md"
-  # The 6-hour mission (issue 14): wall time, peak memory, streamed thinned trace.
+  # The 6-hour mission: wall time, peak memory, streamed thinned trace.
   bench/run_mission.sh "$build/apps/aug_sim" 1000 | tee "$results/mission.txt"
 fi
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -29,7 +29,7 @@ what = {
     "slocum_manoeuvre_deep_pump": "servo, deep pump 4 cm^3/s",
     "slocum_density_ramp": "servo, 4 cm^3/s; -25 deg dive, +1 kg/m^3 over 100 s, guidance 12.7 cm/s",
 }
-print("Targets (issue 13): pitch and glide angle settled within 2x the rate-limited trim-to-trim move "
+print("Targets: pitch and glide angle settled within 2x the rate-limited trim-to-trim move "
       "(battery 39.7 mm at 2.54 mm/s: 15.6 s; pump 92.4 cm^3: 2.9 s at 32, 23.1 s at 4 cm^3/s), "
       "then the battery moves <= 1 mm/min and the pump switches <= 1 /min. The mass and pump "
       "columns are measured from the pitch and net-buoyancy settling times to the end of the run "

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Figures of a mission run (issue 14) from an aug_sim output folder.
+"""Figures of a mission run from an aug_sim output folder.
 
 Usage: plot_mission.py DIR [--out FIGDIR] [--scenario NAME ...] [--format png|svg|pdf]
 

@@ -31,7 +31,7 @@ aug_add_cli_test(apps_trim_nan EXIT 1 STDERR "glide-angle nan.*finite"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle nan)
 aug_add_cli_test(apps_trim_bad_speed EXIT 1 STDERR "--speed 0 m/s refused"
   COMMAND $<TARGET_FILE:aug_trim> --glide-angle 25 --speed 0)
-# Overflowing trims (issue 16): a speed outside 0 < V <= 5 m/s, or one whose trim would not be
+# Overflowing trims: a speed outside 0 < V <= 5 m/s, or one whose trim would not be
 # finite, is refused naming the option, never printed as inf/nan.
 foreach(v 5.001 6 1e10 1e200 1e308 1.7976931348623157e308)
   aug_add_cli_test(apps_trim_speed_range_${v} EXIT 1
@@ -66,7 +66,7 @@ if(TARGET aug_sim)
              COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DWORK=${sim_scratch}/${case} -DCASE=${case}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)
   endforeach()
-  # Issue 16: too-big runs, one file from two runs, late events, messages, signals, concurrent
+  # Reliability: too-big runs, one file from two runs, late events, messages, signals, concurrent
   # runs into one folder, a full disk, SIGKILL's leftovers (tests/apps/reliability.py; 77 = skipped).
   foreach(case too_big same_stem late_event messages sigint sigterm concurrent full_disk sigkill
                hostile)
@@ -106,7 +106,7 @@ if(TARGET aug_sim)
     STDERR "unknown_key\\.toml: key 'durration' \\(line 3\\): unknown key"
     COMMAND ${sim} --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures/unknown_key.toml
             --out ${sim_scratch}/usage)
-  # aug_mc (issue 15): determinism over threads and shards, resume, refusals (monte_carlo.py).
+  # aug_mc: determinism over threads and shards, resume, refusals (monte_carlo.py).
   aug_add_catch_test(aug_tests_uncertainty test_uncertainty.cpp
                      LIBS tomlplusplus::tomlplusplus aug::cvode)
   if(TARGET aug_mc)
@@ -135,7 +135,7 @@ aug_add_cli_test(apps_linearize_climb EXIT 0
 aug_add_cli_test(apps_linearize_infeasible EXIT 1 STDERR "no steady glide"
   COMMAND $<TARGET_FILE:aug_linearize> --glide-angle 3)
 
-# --- aug_calibrate: the field validation (issue 18, docs/field-validation.md) ---------------------
+# --- aug_calibrate: the field validation (docs/field-validation.md) ------------------------------
 if(TARGET aug_calibrate)
   set(cal $<TARGET_FILE:aug_calibrate>)
   set(field_data ${PROJECT_SOURCE_DIR}/data/field/comet_2016.csv)

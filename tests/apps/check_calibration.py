@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """ctest apps_calibrate_field: aug_calibrate on the shipped Slocum record with the documented fit
-(tools/field_validation.py FIT_ARGS) meets issue 18's held-out targets, is deterministic (two
+(tools/field_validation.py FIT_ARGS) meets the held-out targets of docs/field-validation.md, is deterministic (two
 runs print the same JSON but for the timings) and runs in under 30 s.
 
     check_calibration.py <aug_calibrate>

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""End-to-end reliability checks of aug_sim (issue 16), one CASE per ctest:
+"""End-to-end reliability checks of aug_sim, one CASE per ctest:
     reliability.py <aug_sim> <scratch dir> <fixtures dir> <case>
 Exit 0 pass, 1 fail, 77 skipped (e.g. no permission to mount a tmpfs)."""
 import os
@@ -152,7 +152,7 @@ elif CASE == "messages":
         expect(p.stderr, f"key '{table}.speed'", "valid range 0 < V <= 5 m/s")
 
 elif CASE == "hostile":
-    # Variants a hostile user tries (issue 16, second pass): each refused (exit 2) with a short
+    # Variants a hostile user tries: each refused (exit 2) with a short
     # message naming the option or key and the value as written; nothing written; no hang.
     f = minimal()
     long_name = "a" * 100000

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Missions (issue 14): the shipped sawtooth flies its yos with both algorithms and both plant
+// Missions: the shipped sawtooth flies its yos with both algorithms and both plant
 // integrators, each leg's glide angle on its reference after the transient; bad [mission] input
 // is refused naming the key.
 #include <unistd.h>
@@ -293,8 +293,8 @@ TEST_CASE("guidance on a mission: each leg's depth rate held through a thermocli
     // The command is each leg's trim depth rate, V sin|xi| = 0.3 sin(25 deg), down then up.
     CHECK(command[0] == Approx(0.1268).epsilon(1e-3));
     CHECK(command[1] == Approx(-0.1268).epsilon(1e-3));
-    // After each inflection's transient, within issue 13's 1 cm/s (the thermocline's buoyancy
-    // ramp, 0.6 g/s at the dive's depth rate, lags the PI by ~0.8 cm/s).
+    // After each inflection's transient, within the 1 cm/s depth-rate target (the thermocline's
+    // buoyancy ramp, 0.6 g/s at the dive's depth rate, lags the PI by ~0.8 cm/s).
     CHECK(worst < 0.01);
     CHECK(out.metrics.leg_depth_rate_error < 0.005);
     CHECK(out.metrics.leg_xi_error_max < 0.5);

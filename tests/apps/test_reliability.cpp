@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Issue 16: the classes of failure a hostile user found, each tested as a class on the scenario
+// The classes of failure a hostile user can provoke, each tested as a class on the scenario
 // reader (the command line's share is in CMakeLists.txt and Reliability.cmake).
 #include <fcntl.h>
 #include <sys/file.h>

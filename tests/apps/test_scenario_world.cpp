@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The scenario reader's world sections: [ocean] (issue 13).
+// The scenario reader's world sections: [ocean].
 #include <unistd.h>
 #include <catch2/catch.hpp>
 

@@ -82,9 +82,9 @@ TEST_CASE("multi-rate cascade: r_c, u_b and xi change only at outer samples",
 
 TEST_CASE("multi-rate cascade: N = 1 is the single-rate controller, bit for bit",
           "[control][cascade][multirate]") {
-  // After 3 s: r_c, w1, u_b, xi of the single-rate controller before multi-rate existed (its
-  // commit, g++ -O2; the stored reference metrics of every shipped scenario were reproduced byte
-  // for byte with N = 1). Checked to 1e-12 here, since other flags may contract differently.
+  // After 3 s: r_c, w1, u_b, xi of a single-rate controller without the multi-rate code (g++ -O2;
+  // the stored reference metrics of every shipped scenario are reproduced byte for byte with
+  // N = 1). Checked to 1e-12 here, since other flags may contract differently.
   const double before[2][4] = {
       {-0x1.70a3d70a3d70ap-4, 0x1.caf62ccc21db3p-7, -0x1.999999999999ap-6, -0x1.110f00ce613a9p-9},
       {-0x1.70a3d70a3d70ap-4, -0x1.16122d5db8fecp-9, -0x1.999999999999ap-6, -0x1.110f9b8956d6fp-9}};
@@ -109,10 +109,10 @@ TEST_CASE("multi-rate cascade: N = 1 is the single-rate controller, bit for bit"
     CHECK(last.r_c == Approx(before[i][0]).epsilon(1e-12));
     CHECK(last.w1 == Approx(before[i][1]).epsilon(1e-12));
     CHECK(last.u_b == Approx(before[i][2]).epsilon(1e-12));
-    // xi integrates D (r_p1 - r_c): D in closed form (issue 17) replaced the 1 mm central
-    // difference, whose truncation error was 6.5e-7 relative, so xi moved by 7e-7 relative.
+    // xi integrates D (r_p1 - r_c): the stored xi has D as a 1 mm central difference, whose
+    // truncation error is 6.5e-7 relative; D in closed form moves xi by 7e-7 relative.
     CHECK(last.xi == Approx(before[i][3]).epsilon(2e-6));
-    CHECK_FALSE(last.xi == Approx(before[i][3]).epsilon(1e-8));  // it did move: D is exact now
+    CHECK_FALSE(last.xi == Approx(before[i][3]).epsilon(1e-8));  // D in closed form is exact
     ++i;
   }
 }

@@ -359,7 +359,7 @@ foreach(root aug_fw_cascade_step aug_fw_single_loop_step aug_fw_ekf_step aug_fw_
   endforeach()
   message(STATUS "  ${root}: ${w} bytes${shown}")
 endforeach()
-# Issue 17's targets: creating each float structure in place <= 1.5 KB of stack, one control
+# The targets: creating each float structure in place <= 1.5 KB of stack, one control
 # update <= 1 KB (worst path, newlib's large-argument sinf reduction included); the EKF's
 # in-place start-up is held to the same 1.5 KB.
 set(over "")

@@ -115,7 +115,7 @@ TEST_CASE("float trim agrees with double", "[model][trim][float]") {
   CHECK(f.r_p1 == Approx(d.r_p1).margin(1e-5));
 }
 
-TEST_CASE("a trim is finite or refused at any speed and glide angle (issue 16)", "[model][trim]") {
+TEST_CASE("a trim is finite or refused at any speed and glide angle", "[model][trim]") {
   const aug::GliderParameters<double> p;
   const double inf = std::numeric_limits<double>::infinity();
   const double big = std::numeric_limits<double>::max();

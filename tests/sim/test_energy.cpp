@@ -108,7 +108,7 @@ TEST_CASE("the hotel load is power times time; bad parameters are named", "[sim]
   e.pump_efficiency = 0.5;
   e.hotel_power = -1;
   CHECK(std::string(e.validate().error().field) == "energy.hotel_power");
-  // Values that would overflow the bill to inf (issue 16): a denormal efficiency, a huge power.
+  // Values that would overflow the bill to inf: a denormal efficiency, a huge power.
   e.hotel_power = 0.5;
   for (double eta : {5e-324, 1e-308, 0.0099}) {
     e.pump_efficiency = eta;

@@ -142,7 +142,7 @@ TEST_CASE("ocean: the internal wave's phase is seeded, the wave as written", "[s
 }
 
 TEST_CASE("ocean: an internal wave too short or too fast to compute is refused", "[sim][ocean]") {
-  // 2 pi / 1e-308 overflows to inf: the run failed at t = 0 with a non-finite state (issue 16).
+  // 2 pi / 1e-308 overflows to inf: unchecked, the run fails at t = 0 with a non-finite state.
   aug::sim::Ocean o;
   o.vertical.amplitude = 0.01;
   REQUIRE(o.validate().ok());

@@ -79,7 +79,7 @@ struct SettlingTolerance {
   double m_em = 1e-3;                                   ///< 1 g
   double xi = 0.1 * 3.14159265358979323846 / 180.0;     ///< 0.1 deg
   double speed = 0.005;                                 ///< [m/s]
-  double depth_rate = 0.01;                             ///< [m/s] (issue 13: 1 cm/s)
+  double depth_rate = 0.01;                             ///< [m/s] (1 cm/s)
 };
 
 /// What the glide is asked to be (the reference trim's glide angle and speed); NaN: the glide
