@@ -1,4 +1,5 @@
-// The scenario reader's world sections: [ocean] (issue 13).
+// SPDX-License-Identifier: MIT
+// The scenario reader's world sections: [ocean].
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
