@@ -15,7 +15,9 @@
 
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/cascade_presets.hpp"
+#include "aug/control/lqi_pitch_controller.hpp"
 #include "aug/control/paper_gains.hpp"
+#include "aug/control/pilot_pitch_controller.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/model/trim.hpp"
 #include "vgsta_params.hpp"
@@ -143,4 +145,42 @@ TEMPLATE_TEST_CASE("Glider controllers: update() and continuous() do not allocat
     CHECK(count == 0);
     CHECK(std::isfinite(double(sum)));
   }
+}
+
+TEMPLATE_TEST_CASE("Autopilot-rate pitch laws: design and update() do not allocate",
+                   "[control][alloc][autopilot]", float, double) {
+  using S = TestType;
+  const Trim<double> climb =
+      compute_trim(GliderParameters<double>{}, 25 * 3.14159265358979 / 180, 0.3).value();
+  PitchReference<S> ref;
+  ref.theta_d = S(climb.theta);
+  GliderState<S> x = climb.state().cast<S>();
+  constexpr int n = 100000;
+  long count = -1;
+  S sum(0);
+  bool created = false;
+  {
+    Armed armed;
+    // The design (ZOH, Riccati, eigenvalues) uses fixed sizes only: no allocation either.
+    control::LqiDesign d;
+    d.T = 4.0;
+    d.trim = climb;
+    const auto r = design_lqi<S>(d);
+    const auto lqi = r ? LqiPitchController<S>::create(r.value().params)
+                       : Result<LqiPitchController<S>>(r.error());
+    const auto pilot = PilotPitchController<S>::create(PilotPitchParams<S>{});
+    created = lqi.ok() && pilot.ok();
+    if (created) {
+      LqiPitchController<S> a = lqi.value();
+      PilotPitchController<S> b = pilot.value();
+      for (int k = 0; k < n; ++k) {
+        x[state::theta] = S(climb.theta) + S(0.03) * std::sin(S(k) * S(1e-3));
+        sum += a.update(x, ref).r_c + b.update(x, ref).r_c;
+      }
+    }
+    count = allocations();
+  }
+  REQUIRE(created);
+  CHECK(count == 0);
+  CHECK(std::isfinite(double(sum)));
 }
