@@ -16,7 +16,7 @@ add_dependencies(aug_tests_control aug_tests_control_no_alloc)
 # Control at the autopilot's own sample time: zero-order hold, discrete Riccati equation, the
 # sampled pitch model, the LQI and pilot pitch laws.
 aug_add_catch_test(aug_tests_control_autopilot test_zero_order_hold.cpp test_discrete_riccati.cpp
-                   test_lqi_pitch.cpp test_pilot_pitch.cpp)
+                   test_lqi_pitch.cpp test_pilot_pitch.cpp test_lqi_nonlinear.cpp)
 add_dependencies(aug_tests_control aug_tests_control_autopilot)
 
 # The vertical-speed guidance (outer loop on the ballast reference), float and double.
