@@ -278,6 +278,24 @@ TEST_CASE("LQI: refused input, parameters and designs", "[lqi]") {
   CHECK(std::string(design_lqi<double>(d).error().field) == "T");
 }
 
+TEST_CASE("LQI: bumpless start at the mass position", "[lqi]") {
+  const auto r = design_lqi<double>(design_at(4.0, MassModel::command_filter));
+  REQUIRE(r.ok());
+  auto c = LqiPitchController<double>::create(r.value().params).value();
+  const Trim<double> t = climb();
+  GliderState<double> x = t.state();
+  x[state::theta] -= 3 * deg;  // taking over 3 deg below the reference, mass 4 mm forward
+  x[state::r_p1] += 4e-3;
+  PitchReference<double> ref;
+  ref.theta_d = t.theta;
+  REQUIRE(c.bumpless_start(x, ref).ok());
+  CHECK(c.update(x, ref).r_c == Approx(x[state::r_p1]).margin(1e-12));
+  x[state::omega2] = std::nan("");
+  const double q = c.integral();
+  CHECK_FALSE(c.bumpless_start(x, ref).ok());
+  CHECK(c.integral() == q);
+}
+
 TEST_CASE("LQI: float and double", "[lqi]") {
   for (const double T : {1.0, 4.0}) {
     const auto rd = design_lqi<double>(design_at(T, MassModel::command_filter));

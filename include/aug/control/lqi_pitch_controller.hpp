@@ -220,6 +220,23 @@ class LqiPitchController {
     return out;
   }
 
+  /// Bumpless start (taking over from another law in flight): sets the integral so that an
+  /// update() at (x, ref) commands the mass where it is, r_c = r_p1. Refuses a non-finite input
+  /// or a law without integral gain; nothing changes then.
+  [[nodiscard]] Status bumpless_start(const State& x, const PitchReference<Scalar>& ref) noexcept {
+    using aug::detail::is_finite;
+    const Scalar k_q = p_.K[kSampledPitchStates - 1];
+    if (!(k_q != Scalar(0))) return Error{"K", "no integral gain to start from", 0.0};
+    Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx;
+    dx << x[state::theta] - ref.theta_d, x[state::omega2] - ref.theta_d_dot,
+        x[state::v1] - p_.v1_trim, x[state::v3] - p_.v3_trim, x[state::r_p1] - p_.r_p1_trim,
+        x[state::r_p1_dot], Scalar(0);
+    const Scalar q = (p_.r_p1_trim - p_.K.dot(dx) - x[state::r_p1]) / k_q;
+    if (!is_finite(q)) return Error{"x", "state or reference not finite", static_cast<double>(q)};
+    q_ = q;
+    return Ok{};
+  }
+
   /// The integral of the pitch error [rad s].
   Scalar integral() const noexcept { return q_; }
   /// Sets the integral, e.g. so the first command equals the mass position (bumpless start).
