@@ -36,6 +36,21 @@ endfunction()
 
 # The Python-driven tests run with the interpreter CMake finds (-DPython3_EXECUTABLE=... picks
 # another). Without one they are still registered, and fail saying so, rather than vanishing.
+# Unless told, the first python3 (on PATH, then the system's) that has the packages the tests
+# import: a pyenv or virtualenv python3 ahead on PATH often lacks Debian's python3-matplotlib.
+if(NOT Python3_EXECUTABLE)
+  find_program(AUG_PYTHON3_ON_PATH NAMES python3)
+  foreach(candidate ${AUG_PYTHON3_ON_PATH} /usr/bin/python3)
+    if(EXISTS "${candidate}")
+      execute_process(COMMAND ${candidate} -c "import matplotlib, numpy"
+                      RESULT_VARIABLE candidate_rc OUTPUT_QUIET ERROR_QUIET)
+      if(candidate_rc EQUAL 0)
+        set(Python3_EXECUTABLE ${candidate} CACHE FILEPATH "python3 of the Python-driven tests")
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   # The figure tools' tests and apps_calibrate_field also need matplotlib and numpy.

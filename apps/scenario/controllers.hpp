@@ -101,6 +101,37 @@ inline sim::SingleLoopSpec read_controller(Section s, const std::string& name,
   return c;
 }
 
+/// outer_law and its table: [cascade.<name>.lqi] (weights; the gains are designed for the run's
+/// outer sample time in sim::design_outer_lqi) or [cascade.<name>.pilot].
+inline void read_outer_law(Section& s, sim::CascadeSpec& c) {
+  auto& p = c.params;
+  p.outer_law = s.choice("outer_law", control::OuterLaw::super_twisting);
+  Section lqi = s.section("lqi"), pilot = s.section("pilot");
+  if (p.outer_law == control::OuterLaw::lqi) {
+    control::LqiDesign& d = c.lqi;
+    if (lqi.has("q_theta")) d.q_theta = lqi.positive("q_theta", 0);
+    d.q_omega = lqi.number("q_omega", d.q_omega);
+    if (!(d.q_omega >= 0)) lqi.fail("q_omega", "must be >= 0 [s^2/rad^2]");
+    d.q_integral = lqi.positive("q_integral", d.q_integral);
+    d.r = lqi.positive("r", d.r);
+    d.integral_dead_zone = lqi.number("integral_dead_zone_deg", 0) * kDeg;
+    if (!(d.integral_dead_zone >= 0 && d.integral_dead_zone < 10 * kDeg))
+      lqi.fail("integral_dead_zone_deg", "must lie in [0, 10) [deg]");
+    // Placeholders until the run designs the gains: the cascade validates as complete.
+    p.lqi.T = 1;
+    p.lqi.r_p1_max = p.r_p1_max;
+  }
+  if (p.outer_law == control::OuterLaw::pilot) {
+    p.pilot.k_p = pilot.positive("k_p", p.pilot.k_p);
+    p.pilot.deadband = pilot.number("deadband", p.pilot.deadband);
+    p.pilot.r_p1_max = p.r_p1_max;
+    if (const Status st = p.pilot.validate(); !st)
+      pilot.fail(st.error().field, to_message(st.error()));
+  }
+  lqi.done();
+  pilot.done();
+}
+
 /// [cascade.<name>]: the cascade with its outer, inner and buoyancy loops and the actuators.
 inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
                                      const GliderParameters<double>& nominal, const Actuators& a,
@@ -120,7 +151,15 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
   p.w1_max = a.servo ? std::numeric_limits<double>::infinity() : a.w1_max;
   p.saturation_time = a.saturation_time;
   p.nominal = nominal;
-  p.outer = read_algorithm(s.section("outer"), kind, disc);
+  read_outer_law(s, c);
+  // The sliding outer loop's gains, [cascade.<name>.outer], only where it flies (a stand-in that
+  // validates otherwise; an [outer] table beside another outer law is an unknown key).
+  if (p.outer_law == control::OuterLaw::super_twisting) {
+    p.outer = read_algorithm(s.section("outer"), kind, disc);
+  } else {
+    p.outer.kind = control::Algorithm::stw;
+    p.outer.stw.k1 = p.outer.stw.k2 = 1;
+  }
   p.inner = read_algorithm(s.section("inner"), kind, disc, &p.inner_bounds);
   p.buoyancy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc, &p.buoyancy_bounds);
   p.buoyancy.u_b_max = a.servo ? std::numeric_limits<double>::infinity() : a.u_b_max;

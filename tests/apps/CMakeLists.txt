@@ -55,6 +55,7 @@ if(TARGET aug_sim)
   find_package(tomlplusplus REQUIRED)
   # ../support/run_scenario.cpp: the simulation compiled once per executable (its header says why).
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp test_scenario_world.cpp test_mission.cpp
+                     test_autopilot_cycle.cpp
                      ../support/run_scenario.cpp LIBS tomlplusplus::tomlplusplus aug::cvode)
   aug_add_catch_test(aug_tests_reliability test_reliability.cpp ../support/run_scenario.cpp
                      LIBS tomlplusplus::tomlplusplus aug::cvode)

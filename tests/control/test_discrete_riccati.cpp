@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The discrete Riccati solver (aug/control/discrete_riccati.hpp): residual, closed loop inside the
 // unit circle, values computed once with scipy 1.10.1 (scipy.linalg.solve_discrete_are, K =
 // (R + B'PB)^-1 B'PA) written in below, and the refused cases.

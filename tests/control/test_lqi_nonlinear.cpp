@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The LQI outer law on the full nonlinear glider (RK4 at 1 ms): the paper's manoeuvre, a -25 deg
 // dive to a +25 deg climb, with the law running every T = 1 s and 4 s, designed on the climb
 // trim with the command-filter mass model. Between the autopilot's samples r_c is held; the mass

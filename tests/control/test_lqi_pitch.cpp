@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sampled longitudinal model and the LQI pitch law at the autopilot's sample time
 // (aug/model/sampled_pitch_model.hpp, aug/control/lqi_pitch_controller.hpp): the model against
 // the existing linearisation, the closed loop of the linear sampled model at T = 0.25, 1, 4, 8 s,

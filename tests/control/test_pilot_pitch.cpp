@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Slocum operators' pitch law (aug/control/pilot_pitch_controller.hpp): the nudge's sign and
 // size, the drive deadband, the rail, the closed loop on the linear sampled plant (held mass) at
 // a Slocum's 4 s cycle, refusals, float and double.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Zero-order-hold discretisation and the Pade matrix exponential (aug/model/zero_order_hold.hpp):
 // analytic cases, and values computed once with scipy 1.10.1 (scipy.signal.cont2discrete,
 // method "zoh") written in below.

@@ -31,6 +31,12 @@
 // is averaged over the outer interval's fast samples (D, g1 of the outer sample), so its
 // integral over the interval is the fast-rate one. N = 1 is the single-rate controller, bit for
 // bit. continuous() is the continuous-time law and knows no sample times.
+//
+// Outer laws for the autopilot's own cycle (docs/autopilot-rate.md): outer_law = lqi or pilot
+// replaces the sliding outer loop (and xi) by a law designed for the outer sample time
+// T = N dt: the discrete LQI (lqi_pitch_controller.hpp) or the operators' tan-pitch nudge
+// (pilot_pitch_controller.hpp). Either returns r_c at each outer sample; the command filter, the
+// inner loop and the buoyancy loop are the same. They are sampled laws: continuous() holds.
 
 #include <Eigen/Core>
 #include <limits>
@@ -39,11 +45,20 @@
 #include "aug/control/command_filter.hpp"
 #include "aug/control/control_sample.hpp"
 #include "aug/control/disturbance_bound_model.hpp"
+#include "aug/control/lqi_pitch_controller.hpp"
+#include "aug/control/pilot_pitch_controller.hpp"
 #include "aug/control/pitch_controller.hpp"
 #include "aug/model/flow_anchor.hpp"
 #include "aug/model/pitch_sensitivity.hpp"
 
 namespace aug::control {
+
+/// What sets the mass-position command r_c at each outer sample.
+enum class OuterLaw {
+  super_twisting,  ///< the sliding loop on s1_bar = s1 - xi (the paper's algorithms)
+  lqi,             ///< discrete LQ with integral action, designed for T (LqiPitchParams)
+  pilot,           ///< the operators' tan-pitch nudge per cycle (PilotPitchParams)
+};
 
 template <class Scalar>
 struct CascadeParams {
@@ -70,6 +85,9 @@ struct CascadeParams {
   /// zero) by default; an active model needs Algorithm::variable_gain in its loop.
   DisturbanceBoundModel<Scalar> inner_bounds{};
   DisturbanceBoundModel<Scalar> buoyancy_bounds{};
+  OuterLaw outer_law = OuterLaw::super_twisting;
+  LqiPitchParams<Scalar> lqi{};      ///< outer_law = lqi: designed for T = outer_decimation dt
+  PilotPitchParams<Scalar> pilot{};  ///< outer_law = pilot
 
   Status validate() const noexcept {
     using aug::detail::is_finite;
@@ -97,6 +115,8 @@ struct CascadeParams {
     if (st) st = buoyancy.validate();
     if (st) st = inner_bounds.validate();
     if (st) st = buoyancy_bounds.validate();
+    if (st && outer_law == OuterLaw::lqi) st = lqi.validate();
+    if (st && outer_law == OuterLaw::pilot) st = pilot.validate();
     if (st && inner_bounds.active() && inner.kind != Algorithm::variable_gain)
       return Error{"inner_bounds", "state-dependent bounds need the variable_gain algorithm",
                    static_cast<double>(inner.kind)};
@@ -138,6 +158,8 @@ class CascadeController {
     if (built) built = inner_.init(p.inner);
     filter_ = CommandFilter<Scalar>(p.filter);
     if (built) built = buoyancy_.init(p.buoyancy);
+    if (built && p.outer_law == OuterLaw::lqi) built = lqi_.init(p.lqi);
+    if (built && p.outer_law == OuterLaw::pilot) built = pilot_.init(p.pilot);
     reset();
     return built;
   }
@@ -158,12 +180,19 @@ class CascadeController {
     if (!started_) {
       filter_state_ = {x[state::r_p1], Scalar(0)};
       started_ = true;
+      // The LQI's integral set so that its first command is where the mass is (no jump).
+      if (p_.outer_law == OuterLaw::lqi && !lqi_.bumpless_start(x, ref.pitch)) {
+        fault_ = true;
+        return hold(out);
+      }
     }
     const int N = p_.outer_decimation;
     const bool outer_sample = phase_ == 0, last_of_interval = phase_ == N - 1;
     const Scalar dt_outer = N == 1 ? dt : Scalar(N) * dt;
     Scalar v_inner{}, u_b = last_u_[input::u_b];
-    if (outer_sample) {
+    if (outer_sample && p_.outer_law != OuterLaw::super_twisting) {
+      if (!sampled_outer_law(x, ref.pitch, dt_outer)) return hold(out);
+    } else if (outer_sample) {
       Outer o;
       outer_equivalent(x, ref.pitch, o, anchor_.flow(x));
       Scalar v_outer{};
@@ -181,7 +210,7 @@ class CascadeController {
     const Scalar w1 = in.u_eq + v_inner;
     r_p1_sum_ += x[state::r_p1];
     u_eq_sum_ += in.u_eq;
-    if (last_of_interval) {
+    if (last_of_interval && p_.outer_law == OuterLaw::super_twisting) {
       // xi over the outer step (explicit Euler, like z1), its forcing averaged over the interval.
       Outer mean = held_outer_;
       mean.r_p1 = N == 1 ? x[state::r_p1] : r_p1_sum_ / Scalar(N);
@@ -196,9 +225,10 @@ class CascadeController {
     out.u[input::w1] = w1;
     out.u[input::u_b] = u_b;
     // The sliding variables now (the outer loops saw them at their last sample).
-    out.s1 = outer_sample ? held_outer_.s1
-                          : p_.c1 * (x[state::theta] - ref.pitch.theta_d) +
-                                (x[state::omega2] - ref.pitch.theta_d_dot);
+    out.s1 = outer_sample && p_.outer_law == OuterLaw::super_twisting
+                 ? held_outer_.s1
+                 : p_.c1 * (x[state::theta] - ref.pitch.theta_d) +
+                       (x[state::omega2] - ref.pitch.theta_d_dot);
     out.s2 = outer_sample ? buoyancy_.last().s2 : x[state::m_b] - ref.buoyancy.m_b_d;
     out.s_m = in.s_r;
     out.saturated = track_saturation(dt);
@@ -222,7 +252,7 @@ class CascadeController {
     out.z1 = y[0];
     out.z2 = y[1];
     out.fault = fault();
-    if (!finite_inputs(x, ref) || !y.allFinite()) {
+    if (!finite_inputs(x, ref) || !y.allFinite() || p_.outer_law != OuterLaw::super_twisting) {
       out.held = true;
       return out;
     }
@@ -285,7 +315,8 @@ class CascadeController {
   }
 
   bool fault() const noexcept {
-    return fault_ || outer_.fault() || inner_.fault() || buoyancy_.fault();
+    return fault_ || outer_.fault() || inner_.fault() || buoyancy_.fault() || lqi_.fault() ||
+           pilot_.fault();
   }
   /// Clears the fault flags; integrals and filter are kept.
   void clear_fault() noexcept {
@@ -293,11 +324,16 @@ class CascadeController {
     outer_.clear_fault();
     inner_.clear_fault();
     buoyancy_.clear_fault();
+    lqi_.clear_fault();
+    pilot_.clear_fault();
   }
   void reset() noexcept {
     outer_.reset();
     inner_.reset();
     buoyancy_.reset();
+    lqi_.reset();
+    pilot_.reset();
+    outer_at_limit_ = false;
     filter_state_ = {};
     anchor_.reset();
     xi_ = Scalar(0);
@@ -315,6 +351,29 @@ class CascadeController {
   }
 
  private:
+  // The outer sample of an lqi or pilot outer law: r_c from the law, at the rail or not. The
+  // LQI's gains hold for its design's T only: another outer step is refused (a fault).
+  bool sampled_outer_law(const State& x, const PitchReference<Scalar>& ref,
+                         Scalar dt_outer) noexcept {
+    if (p_.outer_law == OuterLaw::lqi) {
+      const Scalar dT = dt_outer - p_.lqi.T;
+      if (!((dT < Scalar(0) ? -dT : dT) <= Scalar(1e-6) * p_.lqi.T)) {
+        fault_ = true;
+        return false;
+      }
+      const auto o = lqi_.update(x, ref);
+      if (o.held) return false;
+      r_c_ = o.r_c;
+      outer_at_limit_ = o.at_rail;
+    } else {
+      const auto o = pilot_.update(x, ref);
+      if (o.held) return false;
+      r_c_ = o.r_c;
+      outer_at_limit_ = o.at_rail;
+    }
+    return true;
+  }
+
   // Outer loop: s1_dot = c1 e1_dot + omega2_dot(r) - theta_d_ddot with omega2_dot(r) linearised
   // in the mass position, omega2_dot ~ f0 + D (r - r_p1), D = d omega2_dot / d r_p1 < 0.
   struct Outer {
@@ -404,8 +463,10 @@ class CascadeController {
   // tank), net of a quarter of the time off it; saturated_ once any exceeds saturation_time
   // (sticky until reset()).
   bool track_saturation(Scalar dt) noexcept {
-    const bool at[3] = {outer_.algorithm().state().saturation() != Saturation::none,
-                        inner_.algorithm().state().saturation() != Saturation::none,
+    const bool outer_at = p_.outer_law == OuterLaw::super_twisting
+                              ? outer_.algorithm().state().saturation() != Saturation::none
+                              : outer_at_limit_;
+    const bool at[3] = {outer_at, inner_.algorithm().state().saturation() != Saturation::none,
                         buoyancy_.algorithm().state().saturation() != Saturation::none};
     for (int i = 0; i < 3; ++i) {
       // Net time at the limit: a quarter of the time off it is forgiven, so an actuator that
@@ -422,6 +483,9 @@ class CascadeController {
   detail::SlidingChannel<Scalar> outer_{}, inner_{};
   CommandFilter<Scalar> filter_{};
   BuoyancyController<Scalar> buoyancy_{};
+  LqiPitchController<Scalar> lqi_{};      // outer_law = lqi
+  PilotPitchController<Scalar> pilot_{};  // outer_law = pilot
+  bool outer_at_limit_ = false;           // the lqi or pilot law's r_c at the rail
   FilterState<Scalar> filter_state_{};
   // The flow of the measured states, successive samples near one another: libm now and then.
   FlowAnchor<Scalar> anchor_{};

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Discrete algebraic Riccati equation (DARE) of the LQ regulator x[k+1] = A x[k] + B u[k],
 // cost sum x' Q x + u' R u (docs/autopilot-rate.md):

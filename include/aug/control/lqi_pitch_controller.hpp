@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Discrete LQ pitch law with integral action, run at the autopilot's own sample time T
 // (0.25-8 s; docs/autopilot-rate.md). Designed on the sampled longitudinal model

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The pitch law Slocum operators fly (docs/autopilot-rate.md), as smerckel/glidersim's
 // `resolvePitch` models it: once per autopilot cycle the battery-position command is nudged in

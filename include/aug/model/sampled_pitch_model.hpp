@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The longitudinal glider linearised around a trim and sampled at the autopilot's period T
 // (docs/autopilot-rate.md): what a pitch law running every 0.25-8 s is designed on.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Zero-order-hold discretisation of a continuous linear system x_dot = A x + B u at sample time T
 // (docs/autopilot-rate.md): with u held over [kT, kT + T),

@@ -75,6 +75,13 @@ struct EnumNames<control::Algorithm> {
        {control::Algorithm::variable_gain, "variable_gain"}}};
 };
 template <>
+struct EnumNames<control::OuterLaw> {
+  static constexpr NameList<control::OuterLaw, 3> list{
+      {{control::OuterLaw::super_twisting, "super_twisting"},
+       {control::OuterLaw::lqi, "lqi"},
+       {control::OuterLaw::pilot, "pilot"}}};
+};
+template <>
 struct EnumNames<control::Discretisation> {
   static constexpr NameList<control::Discretisation, 2> list{
       {{control::Discretisation::explicit_euler, "explicit"},

@@ -21,6 +21,7 @@
 #include "aug/sim/glider_plant.hpp"
 #include "aug/sim/metrics.hpp"
 #include "aug/sim/mission.hpp"
+#include "aug/sim/names.hpp"
 #include "aug/sim/scenario.hpp"
 #include "aug/sim/yo_log.hpp"
 
@@ -270,6 +271,31 @@ RunOutcome fly_estimated(const Scenario& sc, Loop& loop, const ClosedLoopOptions
 }
 }  // namespace detail
 
+/// The outer LQI of cascade `spec` designed for this run: its sample time T = the outer sample
+/// time (after any command-line change), the model's trim of the reference, the cascade's
+/// command filter and rail. One design function, so the gains always fit the rate flown.
+inline control::LqiPitchParams<double> design_outer_lqi(const Scenario& sc, const CascadeSpec& spec,
+                                                        const control::CascadeParams<double>& p) {
+  control::LqiDesign d = spec.lqi;
+  d.T = p.outer_decimation * sc.loop.sample_time;
+  d.nominal = p.nominal;
+  const auto trim = compute_trim(p.nominal, sc.reference.glide_angle, sc.reference.speed);
+  if (!trim) throw std::invalid_argument("reference: " + to_message(trim.error()));
+  d.trim = trim.value();
+  d.mass = MassModel::command_filter;
+  d.filter = p.filter;
+  d.r_p1_max = p.r_p1_max;
+  if (!(d.q_theta > 0)) d.q_theta = lqi_q_theta(d.T);
+  const auto designed = control::design_lqi<double>(d);
+  if (!designed) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.6g", d.T);
+    throw std::invalid_argument("cascade." + spec.name + ".lqi: the design at T = " + t +
+                                " s failed: " + to_message(designed.error()));
+  }
+  return designed.value().params;
+}
+
 template <class Record>
 RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
   ClosedLoopOptions o = sc.loop;
@@ -290,6 +316,11 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
   const Result<int> decimation = outer_decimation(sc);  // the outer loop's rate (multi-rate)
   if (!decimation) throw std::invalid_argument(to_message(decimation.error()));
   params.outer_decimation = decimation.value();
+  if (params.outer_law != control::OuterLaw::super_twisting && sc.loop.mode == Mode::continuous)
+    throw std::invalid_argument("cascade." + name +
+                                ": outer_law = " + std::string(name_of(params.outer_law)) +
+                                " is a sampled law: mode continuous cannot fly it");
+  if (params.outer_law == control::OuterLaw::lqi) params.lqi = design_outer_lqi(sc, spec, params);
   const auto created = control::CascadeController<double>::create(params);
   if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
   auto loop = created.value();

@@ -47,7 +47,21 @@ struct SingleLoopSpec {
 struct CascadeSpec {
   std::string name;
   control::CascadeParams<double> params{};  ///< [cascade.<name>]
+  /// outer_law = lqi: the weights of [cascade.<name>.lqi]; the rest of the design (T, trim,
+  /// model, filter, rail) is the run's, in design_outer_lqi(). q_theta 0: lqi_q_theta(T).
+  control::LqiDesign lqi = [] {
+    control::LqiDesign d;
+    d.q_theta = 0;
+    return d;
+  }();
 };
+
+/// The default pitch weight of the outer LQI at sample time T [1/rad^2]: 1e3 T^(5/3) (T in s),
+/// through the weights validated at 0.25, 1 and 4 s (1e2, 1e3, 1e4; docs/autopilot-rate.md):
+/// a slower autopilot needs a stiffer pitch weight to settle in a few of its cycles.
+inline double lqi_q_theta(double T) {
+  return 1e3 * std::pow(T, 5.0 / 3.0);
+}
 
 /// The default recording interval of a trace [s] (10 Hz: a glider's fastest motion, the pitch
 /// transient, takes seconds).

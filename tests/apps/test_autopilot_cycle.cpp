@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// The cascade's outer laws for the autopilot's cycle (docs/autopilot-rate.md), read from a file
+// and flown on the nonlinear plant: the LQI designed for the outer sample time settles the
+// -25 -> +25 deg manoeuvre at 0.25, 1 and 4 s, where the sampled super-twisting loop with the
+// 4 Hz files' gains does not at 1 and 4 s; the outer law's keys are checked and named.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../../apps/scenario_file.hpp"
+#include "../support/run_scenario.hpp"
+#include "../support/scratch.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+const fs::path kFile = fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "autopilot_cycle.toml";
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// The run, and the mass travel per minute over its last 60 s [m/min].
+aug::sim::RunOutcome fly(aug::sim::Scenario sc, const std::string& name, double T,
+                         double* late_travel = nullptr) {
+  sc.outer_sample_time = T;
+  double travel = 0, last = std::nan("");
+  const double from = sc.loop.duration - 60;
+  const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+    if (r.t >= from && std::isfinite(last)) travel += std::abs(r.x[aug::state::r_p1] - last);
+    last = r.x[aug::state::r_p1];
+  });
+  if (late_travel) *late_travel = travel;
+  return out;
+}
+
+std::string file_text() {
+  std::ifstream in(kFile);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// The error reading the shipped file with `from` replaced by `to` ("" when it reads).
+std::string error_with(const std::string& from, const std::string& to) {
+  std::string text = file_text();
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const fs::path p = aug::test::scratch_path("autopilot") / "autopilot_cycle.toml";
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+  try {
+    (void)aug::apps::read_scenario_file(p);
+  } catch (const aug::apps::ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("autopilot cycle: the LQI designed for T settles at 0.25, 1 and 4 s",
+          "[apps][autopilot]") {
+  const aug::sim::Scenario sc = aug::apps::read_scenario_file(kFile);
+  const struct { double T, settle; } cases[] = {{0.25, 9.0}, {1.0, 11.0}, {4.0, 21.0}};
+  for (const auto& c : cases) {
+    INFO("T = " << c.T << " s");
+    double late_travel = 0;
+    const auto out = fly(sc, "lqi", c.T, &late_travel);
+    CHECK(out.result.status == aug::sim::RunStatus::ok);
+    CHECK(out.metrics.theta_settling_time <= c.settle);
+    CHECK(out.metrics.theta_sse <= 1e-3 * kDeg);
+    // Over the last 60 s, every sample: 0.146 / 0.123 / 0.124 mm/min, the floor of the inner
+    // (1 kHz super-twisting mass) loop, as with every loop at 1 ms; the outer law adds
+    // 0.05 / 0.004 / 0.006 mm/min (10 Hz samples).
+    CHECK(late_travel <= 0.2e-3);  // [m/min]
+  }
+}
+
+TEST_CASE("autopilot cycle: the 4 Hz super-twisting gains do not settle at 1 s",
+          "[apps][autopilot]") {
+  // What the LQI above is measured against: the same cascade with the sliding outer loop.
+  const aug::sim::Scenario sc = aug::apps::read_scenario_file(kFile);
+  const auto out = fly(sc, "stw", 1.0);
+  CHECK(out.metrics.theta_sse > 1.0 * kDeg);
+  CHECK(out.result.status != aug::sim::RunStatus::ok);  // flagged, not a plain ok
+}
+
+TEST_CASE("autopilot cycle: outer_law and its tables are checked, naming the key",
+          "[apps][autopilot]") {
+  CHECK(error_with("", "").empty());
+  CHECK_THAT(error_with("outer_law = \"lqi\"", "outer_law = \"pid\""),
+             Catch::Contains("key 'cascade.lqi.outer_law'") && Catch::Contains("super_twisting"));
+  CHECK_THAT(error_with("q_integral = 1e3", "q_integral = -1"),
+             Catch::Contains("key 'cascade.lqi.lqi.q_integral'"));
+  CHECK_THAT(error_with("r = 1e2", "r = 1e2\nq_tehta = 3"),
+             Catch::Contains("cascade.lqi.lqi.q_tehta"));
+  CHECK_THAT(error_with("deadband = 0.00127", "deadband = 0.5"),
+             Catch::Contains("cascade.pilot.pilot.deadband"));
+  // An [outer] table beside another outer law is not read: refused, not ignored.
+  CHECK_THAT(
+      error_with("[cascade.pilot.inner]", "[cascade.pilot.outer]\nk1 = 1\n[cascade.pilot.inner]"),
+      Catch::Contains("cascade.pilot.outer"));
+  // The LQI is a sampled law: a continuous run is refused when it starts.
+  aug::sim::Scenario sc = aug::apps::read_scenario_file(kFile);
+  sc.loop.mode = aug::sim::Mode::continuous;
+  CHECK_THROWS_WITH(fly(sc, "lqi", 1.0), Catch::Contains("sampled law"));
+}
