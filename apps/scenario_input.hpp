@@ -10,7 +10,7 @@
 // '}' inside an array. Every shipped scenario is a few kB with keys of two or three parts.
 //
 // toml++ 3.3 reaches __builtin_unreachable (undefined behaviour) in its non-ASCII whitespace test
-// (upstream marzer/tomlplusplus issues 190 and 295, fixed after 3.3), and the inputs that get
+// (upstream marzer/tomlplusplus #190 and #295, fixed after 3.3), and the inputs that get
 // there come in many shapes. So the parser is never given a non-ASCII byte: every byte of the text
 // toml++ reads is below 0x80, hence every code point it classifies is ASCII, and its Unicode
 // tables return at their first range test. To keep the meaning of valid TOML:
@@ -148,6 +148,10 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
   }
 
   int depth = 0, dots = 0;
+  // The last character outside strings and comments other than blanks and line ends ('"' for a
+  // string, 'a' for a bare token): a bare token after '=', or after '[' or ',' in an array, is a
+  // value.
+  char prev = '\n';
   char open[kMaxScenarioNesting + 2] = {};  // the open brackets, innermost last (depth of them)
   bool line_start = true;                   // only blanks so far on this line
   const auto digit = [&](std::size_t k) { return k < n && text[k] >= '0' && text[k] <= '9'; };
@@ -161,6 +165,37 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
   };
   const std::string too_many_parts =
       "a key or table header with more than " + std::to_string(kMaxKeyParts) + " dotted parts";
+
+  // A bare value text[start, end) (a number, boolean or date) must end its value: only blanks,
+  // then a comma, a closing bracket, a comment or the line's end may follow (toml++ 3.3 reaches
+  // an assumption, i.e. undefined behaviour, scanning on past e.g. a date and a digit; found by
+  // fuzzing). A date, a space and a time is one value: the space is written as TOML's 'T'.
+  // Returns the end of the value.
+  const auto end_of_value = [&](std::size_t start, std::size_t end) {
+    const auto d = [&](std::size_t k, std::size_t count) {
+      for (std::size_t m = 0; m < count; ++m)
+        if (!digit(k + m)) return false;
+      return true;
+    };
+    const bool date = end - start == 10 && d(start, 4) && text[start + 4] == '-' &&
+                      d(start + 5, 2) && text[start + 7] == '-' && d(start + 8, 2);
+    if (date && end + 3 < n && text[end] == ' ' && d(end + 1, 2) && text[end + 3] == ':') {
+      out += 'T';
+      std::size_t k = end + 1;
+      for (; k < n && bare(text[k]); ++k)
+        out += text[k];
+      end = k;
+    }
+    std::size_t k = end;
+    while (k < n && (text[k] == ' ' || text[k] == '\t'))
+      ++k;
+    if (k < n && !(text[k] == '\n' || text[k] == '\r' || text[k] == '#' || text[k] == ',' ||
+                   text[k] == ']' || text[k] == '}'))
+      fail(k,
+           "more after a value on its line (TOML allows a comma, a closing bracket, a "
+           "comment or the line's end)");
+    return end;
+  };
 
   std::size_t i = n >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // byte-order mark
   for (; i < n; ++i) {
@@ -179,6 +214,7 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
         i += len;
       }
     } else if (c == '"') {  // a basic string: non-ASCII escaped
+      prev = '"';
       const bool multi = quotes_at(i, '"') >= 3;
       out.append(multi ? 3 : 1, '"');
       for (i += multi ? 3 : 1; i < n; ++i) {
@@ -208,6 +244,7 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
         out += text[i];
       }
     } else if (c == '\'') {  // a literal string: kept, or the equal basic string
+      prev = '"';
       const bool multi = quotes_at(i, '\'') >= 3;
       const std::size_t from = i + (multi ? 3 : 1);
       std::size_t to = from, close = 0;  // the content is text[from, to), then `close` quotes
@@ -255,15 +292,18 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
       if (j >= n || !key_start(text[j])) fail(i, "a table header must start with a key name");
       open[depth++] = 'h';  // a header, not an array
       out += c;
+      prev = c;
     } else if (c == '[' || c == '{') {
       if (depth + 1 > kMaxScenarioNesting)
         fail(i, "nested deeper than " + std::to_string(kMaxScenarioNesting) + " brackets");
       open[depth++] = c;
       out += c;
+      prev = c;
     } else if (c == ']' || c == '}') {
       if (c == '}' && depth > 0 && open[depth - 1] == '[') fail(i, "a '}' inside an array");
       if (depth > 0) --depth;
       out += c;
+      prev = c;
     } else if (bare(c)) {
       // A bare token (key parts, a number, a date): its dots separate key parts, unless it is
       // a number or date with one decimal point.
@@ -274,12 +314,17 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
       const bool number =
           digit(start) || ((text[start] == '+' || text[start] == '-') && digit(start + 1));
       out.append(text, start, i - start);
+      const bool value =
+          prev == '=' || (depth > 0 && open[depth - 1] == '[' && (prev == '[' || prev == ','));
+      prev = 'a';
+      if (value) i = end_of_value(start, i);
       --i;
       dots += (number && in_token <= 1) ? 0 : in_token;
       if (dots >= kMaxKeyParts) fail(start, too_many_parts);
     } else if (c == '.') {
       if (++dots >= kMaxKeyParts) fail(i, too_many_parts);
       out += c;
+      prev = c;
     } else if (non_ascii(i)) {
       std::uint32_t cp = 0;
       if (detail::decode_utf8(text, i, cp) == 0)
@@ -288,6 +333,7 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
                   " outside a string or comment (TOML bare keys and values are ASCII; quote "
                   "the key)");
     } else {
+      if (c != ' ' && c != '\t' && c != '\r') prev = c;
       out += c;
     }
   }

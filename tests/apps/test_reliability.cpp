@@ -209,6 +209,14 @@ TEST_CASE("reliability: refused before parsing, with the line and column",
       {"d = \"\xed\xa0\x80\"\n", "not UTF-8"},
       {"d = \"\xf4\x90\x80\x80\"\n", "not UTF-8"},
       {"# \xff\n", "not UTF-8"},  // comments are UTF-8 too
+      // A value run on into more on its line: toml++ 3.3 scans on and reaches an assumption.
+      {"d = 1979-05-27 5\n", "column 16: more after a value on its line"},
+      {"d = 0000-u0-1= 5\n", "more after a value"},
+      {"d = 1 2\n", "more after a value"},
+      {"d = 1.5\"x\"\n", "more after a value"},
+      {"d = [1 2]\n", "more after a value"},
+      {"d = {a = true b = 2}\n", "more after a value"},
+      {"d = 0070\"\"(\"7p\xc9\x8f\n", "more after a value"},
       // A backslash before a non-ASCII character is no TOML escape.
       {"d = \"\\\xc2\xb0\"\n", "a non-ASCII character after a backslash"},
       {"d = \"\"\"\\\xc2\xb0\"\"\"\n", "a non-ASCII character after a backslash"},
@@ -225,10 +233,6 @@ TEST_CASE("reliability: refused before parsing, with the line and column",
         err, Catch::Contains(r[1]) && Catch::Contains("refused before parsing") &&
                  Catch::StartsWith(file.string() + ": line " + std::to_string(line) + ", column "));
   }
-  // The value run on into a quote that the fuzzer found: now the parser's to refuse, as invalid
-  // TOML, having seen the non-ASCII character only as an escape.
-  CHECK_THAT(error_reading(scratch_file(minimal + "d = 0070\"\"(\"7p\xc9\x8f\n")),
-             Catch::Contains("malformed TOML"));
 }
 
 TEST_CASE("reliability: the parser is given ASCII only, and Unicode reads as written",
@@ -260,6 +264,17 @@ TEST_CASE("reliability: the parser is given ASCII only, and Unicode reads as wri
     const toml::table t = toml::parse(text, std::string("t.toml"));
     CHECK(t["d"].value_or(std::string("?")) == c[1]);
   }
+  // Values end where TOML says, and a date, a space and a time is one value (written with 'T').
+  const toml::table values =
+      toml::parse(scenario_parser_text("t.toml",
+                                       "a = 1979-05-27 07:32:00Z # c\nb = [1, 2, # c\n 3]\n"
+                                       "c = {x = 1, y = 2.5}\nd = 1979-05-27\ne = -inf\n"),
+                  std::string("t.toml"));
+  CHECK(values["a"].is_date_time());
+  CHECK(values["b"].as_array()->size() == 3);
+  CHECK(values["c"]["y"].value_or(0.0) == 2.5);
+  CHECK(values["d"].is_date());
+  CHECK(std::isinf(values["e"].value_or(0.0)));
   // A quoted key keeps its name.
   const toml::table keys = toml::parse(
       scenario_parser_text("t.toml", "[\"\xce\xb8\"]\n'\xc2\xb0' = 2\n"), std::string("t.toml"));
