@@ -271,6 +271,13 @@ PY
     echo "![slocum_manoeuvre $fig](figures/slocum/slocum_manoeuvre_${fig}.png)"
   done
   echo
+  echo "## The autopilot at a glider's cycle"
+  echo
+  echo "The outer loops at T = 0.25, 1 and 4 s ([docs/autopilot-rate.md](autopilot-rate.md) \"In the"
+  echo "cascade\"): settling time (2 %) / mean pitch error over the last 10 s, 120 s, ideal actuators."
+  echo
+  bash scripts/results_autopilot.sh "$sim" "$tmp/autopilot"
+  echo
   echo "## Figures"
   echo
   for sc in nominal disturbance parameter_variation; do
@@ -331,7 +338,8 @@ ax.legend()
 fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=110)
 PY
-# The README's summary: both structures, RK4, between its results markers.
+# The README's summary: the six rows that tell the story (both structures, RK4), between its
+# results markers; docs/results.md has every row.
 summary=$(/usr/bin/python3 - "$tmp/cascade-rk4/metrics.csv" "$tmp/paper-rk4/metrics.csv" <<'PY'
 import csv, math, sys
 deg = 180 / math.pi
@@ -340,8 +348,15 @@ def f(v, scale=1.0, fmt="{:.3g}"):
     return "-" if math.isnan(x) else fmt.format(x * scale)
 print("| scenario | structure | ctrl | status | theta settle [s] | theta sse [deg] | m_em settle [s] | s1 band [rad/s] |")
 print("|---|---|---|---|---|---|---|---|")
+story = [("nominal", "cascade", "stw"), ("nominal", "cascade", "vgstw"),
+         ("disturbance", "cascade", "vgstw"), ("nominal_4hz", "cascade", "vgstw"),
+         ("slocum_manoeuvre", "cascade", "stw"), ("nominal", "paper", "stw")]
+rows = {}
 for path in sys.argv[1:]:
     for r in csv.DictReader(open(path)):
+        rows[(r["scenario"], r["structure"], r["controller"])] = r
+for key in story:
+        r = rows[key]
         status = r["status"].replace("|", "\\|")
         print(f"| {r['scenario']} | {r['structure']} | {r['controller']} | {status} | "
               f"{f(r['theta_settling_time'], fmt='{:.2f}')} | {f(r['theta_sse'], deg)} | "

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The "autopilot at a glider's cycle" table (scripts/results.sh calls it): the cascades of
+# data/scenarios/autopilot_cycle.toml (sliding outer loop with the 4 Hz gains, the LQI designed
+# for T, the operators' pilot law) with the outer loops at T = 0.25, 1 and 4 s.
+# Usage: scripts/results_autopilot.sh AUG_SIM OUTDIR   (metrics into OUTDIR/T<T>/, Markdown to
+# stdout; also written between the autopilot markers of docs/autopilot-rate.md and README.md)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+sim=$1
+out=$2
+for T in 0.25 1 4; do
+  mkdir -p "$out/T$T"
+  "$sim" --scenario data/scenarios/autopilot_cycle.toml --outer-sample-time "$T" \
+    --thin 1000 --out "$out/T$T" >/dev/null || true
+done
+/usr/bin/python3 - "$out" <<'PY'
+import csv, math, os, sys
+deg = 180 / math.pi
+out = sys.argv[1]
+Ts = ["0.25", "1", "4"]
+order = ["lqi", "stw", "vgstw", "pilot"]
+runs = {}
+for T in Ts:
+    for r in csv.DictReader(open(os.path.join(out, "T" + T, "metrics.csv"))):
+        runs[(T, r["controller"])] = r
+def cell(r):
+    ts, e = float(r["theta_settling_time"]), float(r["theta_sse"]) * deg
+    settle = "never" if math.isnan(ts) else f"{ts:.2f} s"
+    flag = "" if r["status"] == "ok" else ", `" + r["status"].split(":")[0] + "`"
+    return f"{settle} / {e:.2g} deg{flag}"
+lines = ["| T | " + " | ".join(order) + " |", "|---|" + "---|" * len(order)]
+for T in Ts:
+    lines.append(f"| {T} s | " + " | ".join(cell(runs[(T, c)]) for c in order) + " |")
+table = "\n".join(lines)
+print(table)
+for p in ("docs/autopilot-rate.md", "README.md"):
+    s = open(p).read()
+    begin, end = "<!-- autopilot:begin (written by scripts/results_autopilot.sh) -->", "<!-- autopilot:end -->"
+    if begin in s:
+        a, b = s.index(begin) + len(begin), s.index(end)
+        open(p, "w").write(s[:a] + "\n" + table + "\n" + s[b:])
+PY
