@@ -115,8 +115,7 @@ struct CascadeParams {
     if (st) st = buoyancy.validate();
     if (st) st = inner_bounds.validate();
     if (st) st = buoyancy_bounds.validate();
-    if (st && outer_law == OuterLaw::lqi) st = lqi.validate();
-    if (st && outer_law == OuterLaw::pilot) st = pilot.validate();
+    if (st) st = validate_outer_law();
     if (st && inner_bounds.active() && inner.kind != Algorithm::variable_gain)
       return Error{"inner_bounds", "state-dependent bounds need the variable_gain algorithm",
                    static_cast<double>(inner.kind)};
@@ -124,6 +123,13 @@ struct CascadeParams {
       return Error{"buoyancy_bounds", "state-dependent bounds need the variable_gain algorithm",
                    static_cast<double>(buoyancy.algorithm.kind)};
     return st;
+  }
+
+  // Out of line: keeps the law's checks off the stack frame of init() (MCU start-up stack).
+  [[gnu::noinline]] Status validate_outer_law() const noexcept {
+    if (outer_law == OuterLaw::lqi) return lqi.validate();
+    if (outer_law == OuterLaw::pilot) return pilot.validate();
+    return Ok{};
   }
 };
 
@@ -149,7 +155,7 @@ class CascadeController {
     const Status st = p.validate();
     if (!st) return st;
     p_ = p;
-    model_ = GliderModel<Scalar>(p.nominal);
+    model_.set_parameters(p.nominal);
     inner_state_bounds_ = p.inner_bounds.active() && p.inner.kind == Algorithm::variable_gain;
     buoyancy_state_bounds_ =
         p.buoyancy_bounds.active() && p.buoyancy.algorithm.kind == Algorithm::variable_gain;
@@ -158,8 +164,7 @@ class CascadeController {
     if (built) built = inner_.init(p.inner);
     filter_ = CommandFilter<Scalar>(p.filter);
     if (built) built = buoyancy_.init(p.buoyancy);
-    if (built && p.outer_law == OuterLaw::lqi) built = lqi_.init(p.lqi);
-    if (built && p.outer_law == OuterLaw::pilot) built = pilot_.init(p.pilot);
+    if (built) built = init_outer_law(p);
     reset();
     return built;
   }
@@ -351,6 +356,13 @@ class CascadeController {
   }
 
  private:
+  // Out of line, like validate_outer_law().
+  [[gnu::noinline]] Status init_outer_law(const Params& p) noexcept {
+    if (p.outer_law == OuterLaw::lqi) return lqi_.init(p.lqi);
+    if (p.outer_law == OuterLaw::pilot) return pilot_.init(p.pilot);
+    return Ok{};
+  }
+
   // The outer sample of an lqi or pilot outer law: r_c from the law, at the rail or not. The
   // LQI's gains hold for its design's T only: another outer step is refused (a fault).
   bool sampled_outer_law(const State& x, const PitchReference<Scalar>& ref,

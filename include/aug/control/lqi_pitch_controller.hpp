@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <complex>
+#include <limits>
 
 #include "aug/control/discrete_riccati.hpp"
 #include "aug/control/references.hpp"
@@ -233,7 +234,9 @@ class LqiPitchController {
         x[state::v1] - p_.v1_trim, x[state::v3] - p_.v3_trim, x[state::r_p1] - p_.r_p1_trim,
         x[state::r_p1_dot], Scalar(0);
     const Scalar q = (p_.r_p1_trim - p_.K.dot(dx) - x[state::r_p1]) / k_q;
-    if (!is_finite(q)) return Error{"x", "state or reference not finite", static_cast<double>(q)};
+    // (The value is not converted: no double arithmetic on an MCU's per-sample path.)
+    if (!is_finite(q))
+      return Error{"x", "state or reference not finite", std::numeric_limits<double>::quiet_NaN()};
     q_ = q;
     return Ok{};
   }

@@ -75,6 +75,8 @@ class GliderModel {
   const Parameters& parameters() const noexcept { return p_; }
   /// Replace the hydrodynamic coefficients (parameter events of a simulation).
   void set_hydrodynamics(const Hydrodynamics<Scalar>& h) noexcept { p_.hydro = h; }
+  /// In place, without a temporary model (an MCU's start-up stack).
+  void set_parameters(const Parameters& p) noexcept { p_ = p; }
 
   // --- derived outputs ---------------------------------------------------------------------------
   /// Net buoyancy, heavy positive: m_em = m_h + m_p + m_b - m_df [kg].
