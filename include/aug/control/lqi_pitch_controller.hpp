@@ -149,6 +149,51 @@ Result<LqiDesignResult<Scalar>> design_lqi(const LqiDesign& d) noexcept {
   return out;
 }
 
+namespace detail {
+// The measured plant states the laws use and the reference are finite.
+template <class Scalar>
+bool pitch_input_finite(const GliderState<Scalar>& x, const PitchReference<Scalar>& ref) noexcept {
+  using aug::detail::is_finite;
+  bool finite = is_finite(ref.theta_d) && is_finite(ref.theta_d_dot);
+  for (int i = 0; i < 6; ++i)
+    finite = finite && is_finite(x[i]);
+  return finite;
+}
+
+// The deviation x of the header from the measured state, the reference and the integral q.
+template <class Scalar>
+Eigen::Matrix<Scalar, kSampledPitchStates, 1> pitch_deviation(const GliderState<Scalar>& x,
+                                                              const PitchReference<Scalar>& ref,
+                                                              const LqiPitchParams<Scalar>& p,
+                                                              Scalar q) noexcept {
+  Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx;
+  dx << x[state::theta] - ref.theta_d, x[state::omega2] - ref.theta_d_dot, x[state::v1] - p.v1_trim,
+      x[state::v3] - p.v3_trim, x[state::r_p1] - p.r_p1_trim, x[state::r_p1_dot], q;
+  return dx;
+}
+
+template <class Scalar>
+Scalar clamp_to_rail(Scalar u, Scalar r_max) noexcept {
+  return u > r_max ? r_max : (u < -r_max ? -r_max : u);
+}
+
+// True when the unclamped command u is past the rail and a change du would push it further.
+template <class Scalar>
+bool pushes_past_rail(Scalar u, Scalar du, Scalar r_max) noexcept {
+  return (u > r_max && du > Scalar(0)) || (u < -r_max && du < Scalar(0));
+}
+
+// The integral's increment for the error e: none in the dead zone, none while the unclamped
+// command u is past the rail and the increment would push it further (r_c changes by -K_q dq).
+template <class Scalar>
+Scalar integral_increment(Scalar e, Scalar u, const LqiPitchParams<Scalar>& p) noexcept {
+  const Scalar abs_e = e < Scalar(0) ? -e : e;
+  const Scalar dq = abs_e <= p.integral_dead_zone ? Scalar(0) : p.T * e;
+  const Scalar du = -p.K[kSampledPitchStates - 1] * dq;
+  return pushes_past_rail(u, du, p.r_p1_max) ? Scalar(0) : dq;
+}
+}  // namespace detail
+
 /// One update() of the LQI law.
 template <class Scalar>
 struct LqiSample {
@@ -186,33 +231,24 @@ class LqiPitchController {
   /// first), the integral is unchanged and the fault latches.
   [[nodiscard]] LqiSample<Scalar> update(const State& x,
                                          const PitchReference<Scalar>& ref) noexcept {
-    using aug::detail::is_finite;
-    bool finite = is_finite(ref.theta_d) && is_finite(ref.theta_d_dot);
-    for (int i = 0; i < 6; ++i)
-      finite = finite && is_finite(x[i]);
-    if (!finite) {
+    if (!detail::pitch_input_finite(x, ref)) {
       fault_ = true;
       LqiSample<Scalar> held = last_;
       held.held = true;
       held.fault = true;
       return held;
     }
-    Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx;
-    const Scalar e = x[state::theta] - ref.theta_d;
-    dx << e, x[state::omega2] - ref.theta_d_dot, x[state::v1] - p_.v1_trim,
-        x[state::v3] - p_.v3_trim, x[state::r_p1] - p_.r_p1_trim, x[state::r_p1_dot], q_;
+    const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx =
+        detail::pitch_deviation(x, ref, p_, q_);
+    const Scalar e = dx[0];
     const Scalar u = p_.r_p1_trim - p_.K.dot(dx);
     LqiSample<Scalar> out;
     out.e = e;
-    out.r_c = u > p_.r_p1_max ? p_.r_p1_max : (u < -p_.r_p1_max ? -p_.r_p1_max : u);
+    out.r_c = detail::clamp_to_rail(u, p_.r_p1_max);
     out.at_rail = out.r_c != u;
-    // Dead zone, then conditional integration: r_c changes by -K_q dq, so an increment that
-    // moves the clamped command further past the rail is dropped.
-    const Scalar abs_e = e < Scalar(0) ? -e : e;
-    const Scalar dq = abs_e <= p_.integral_dead_zone ? Scalar(0) : p_.T * e;
-    const Scalar du = -p_.K[kSampledPitchStates - 1] * dq;
-    const bool frozen = (u > p_.r_p1_max && du > Scalar(0)) || (u < -p_.r_p1_max && du < Scalar(0));
-    out.integrating = dq != Scalar(0) && !frozen;
+    // Dead zone, then conditional integration (anti-windup).
+    const Scalar dq = detail::integral_increment(e, u, p_);
+    out.integrating = dq != Scalar(0);
     if (out.integrating) q_ += dq;
     out.q = q_;
     out.fault = fault_;
@@ -227,10 +263,8 @@ class LqiPitchController {
     using aug::detail::is_finite;
     const Scalar k_q = p_.K[kSampledPitchStates - 1];
     if (!(k_q != Scalar(0))) return Error{"K", "no integral gain to start from", 0.0};
-    Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx;
-    dx << x[state::theta] - ref.theta_d, x[state::omega2] - ref.theta_d_dot,
-        x[state::v1] - p_.v1_trim, x[state::v3] - p_.v3_trim, x[state::r_p1] - p_.r_p1_trim,
-        x[state::r_p1_dot], Scalar(0);
+    const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx =
+        detail::pitch_deviation(x, ref, p_, Scalar(0));
     const Scalar q = (p_.r_p1_trim - p_.K.dot(dx) - x[state::r_p1]) / k_q;
     if (!is_finite(q)) return Error{"x", "state or reference not finite", static_cast<double>(q)};
     q_ = q;
