@@ -9,11 +9,12 @@
 //    so the linear reaching law s[k+1] = lambda s[k] with the sampled model's equivalent
 //    control is the LQI itself;
 //  - reaching law: the implicit (Acary-Brogliato) discretisation of super-twisting, with
-//    w = lambda s + T z, solves  s+ + (T k1 sqrt|s+| + T^2 k2) sgn(s+) ∋ w,  z+ = z - T k2 sgn(s+):
+//    w = lambda s + T z, solves  w in s+ + (T k1 sqrt|s+| + T^2 k2) Sgn(s+),  z+ = z - T k2 Sgn(s+)
+//    (Sgn set-valued, [-1, 1] at 0):
 //    for |w| <= T^2 k2 it gives s+ = 0 (set-valued sign w / (T^2 k2), so z+ = z - w / T), i.e. a
 //    deadbeat step onto the surface instead of the explicit scheme's sign chattering;
-//  - command: the equivalent control u = (C Bd)^-1 (s+ - C Ad x) = -K x + (s+ - lambda s) / (C Bd),
-//    r_c = r_p1* + u on the rail. With k1 = k2 = 0, s+ = lambda s: exactly the LQI.
+//  - command: the equivalent control u = (C Bd)^-1 (s+ - C Ad x) = -K x + (s+ - lambda s) (as
+//    C Bd = 1), r_c = r_p1* + u on the rail. With k1 = k2 = 0, s+ = lambda s: exactly the LQI.
 // Anti-windup: the pitch-error integral (as in the LQI) and z are frozen while the command is
 // past the rail and their increment would push it further; the LQI's optional dead zone applies
 // to the integral.
@@ -149,6 +150,9 @@ Status sliding_surface(const DiscreteSlidingDesign& d, DiscreteSlidingDesignResu
       best_reach = reach;
     }
   }
+  if (best < 0 && out_of_reach)
+    return Error{"min_input_reach", "no real closed-loop pole the input reaches",
+                 d.min_input_reach};
   if (best < 0)
     return Error{"min_pole_shift", "no real closed-loop pole the feedback moved", d.min_pole_shift};
   lambda = es.eigenvalues()[best].real();
