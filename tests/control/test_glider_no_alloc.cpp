@@ -16,6 +16,7 @@
 
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/cascade_presets.hpp"
+#include "aug/control/discrete_sliding_pitch_controller.hpp"
 #include "aug/control/lqi_pitch_controller.hpp"
 #include "aug/control/paper_gains.hpp"
 #include "aug/control/pilot_pitch_controller.hpp"
@@ -177,6 +178,48 @@ TEMPLATE_TEST_CASE("Autopilot-rate pitch laws: design and update() do not alloca
       for (int k = 0; k < n; ++k) {
         x[state::theta] = S(climb.theta) + S(0.03) * std::sin(S(k) * S(1e-3));
         sum += a.update(x, ref).r_c + b.update(x, ref).r_c;
+      }
+    }
+    count = allocations();
+  }
+  REQUIRE(created);
+  CHECK(count == 0);
+  CHECK(std::isfinite(double(sum)));
+}
+
+TEMPLATE_TEST_CASE("Discrete sliding pitch law: design and update() do not allocate",
+                   "[control][alloc][autopilot]", float, double) {
+  using S = TestType;
+  const Trim<double> climb =
+      compute_trim(GliderParameters<double>{}, 25 * 3.14159265358979 / 180, 0.3).value();
+  PitchReference<S> ref;
+  ref.theta_d = S(climb.theta);
+  GliderState<S> x = climb.state().cast<S>();
+  constexpr int n = 100000;
+  long count = -1;
+  S sum(0);
+  bool created = false;
+  {
+    Armed armed;
+    // The design (LQI, then the closed loop's left eigenvectors) uses fixed sizes only.
+    control::DiscreteSlidingDesign d;
+    d.lqi.T = 1.0;
+    d.lqi.trim = climb;
+    const auto r = design_discrete_sliding<S>(d);
+    created = r.ok();
+    if (created) {
+      for (const auto disc :
+           {SlidingDiscretisation::implicit_euler, SlidingDiscretisation::explicit_euler}) {
+        DiscreteSlidingParams<S> p = r.value().params;
+        p.discretisation = disc;
+        auto c = DiscreteSlidingPitchController<S>::create(p);
+        created = created && c.ok();
+        if (!c) break;
+        DiscreteSlidingPitchController<S> a = c.value();
+        for (int k = 0; k < n; ++k) {
+          x[state::theta] = S(climb.theta) + S(0.03) * std::sin(S(k) * S(1e-3));
+          sum += a.update(x, ref).r_c;
+        }
       }
     }
     count = allocations();
