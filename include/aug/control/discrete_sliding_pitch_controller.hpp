@@ -45,8 +45,8 @@ struct DiscreteSlidingDesign {
   SurfacePole pole = SurfacePole::slowest;
   /// A pole is eligible only if the LQI moved it: its rate ln(lambda) / T differs from every
   /// open-loop rate by more than this fraction. The glide's slow speed mode (~exp(-0.025 T)) is
-  /// nearly out of the input's reach (the LQI moves it by ~0.1 %), and its surface would need
-  /// gains of 1 / (C Bd) ~ 1e3-1e5 times the LQI's.
+  /// nearly out of the input's reach (the LQI moves it by ~0.1 %): scaled to C Bd = 1 its
+  /// surface has entries up to 1e4 times the others' (4.6e4 on v1 at T = 0.25 s).
   double min_pole_shift = 0.01;
   /// ... and only if |C Bd| >= this ||C|| ||Bd||: a surface nearly orthogonal to the input is
   /// dominated by the speed states (the -0.34 1/s mode at T <= 1 s: |C Bd| 0.002-0.03) and
