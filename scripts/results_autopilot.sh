@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The "autopilot at a glider's cycle" table (scripts/results.sh calls it): the cascades of
-# data/scenarios/autopilot_cycle.toml (sliding outer loop with the 4 Hz gains, the LQI designed
-# for T, the operators' pilot law) with the outer loops at T = 0.25, 1 and 4 s.
+# data/scenarios/autopilot_cycle.toml (the sampled super-twisting outer loop with the 4 Hz gains,
+# the LQI and the discrete super-twisting law designed for T, the operators' pilot law) with the outer loops at T = 0.25, 1 and 4 s.
 # Usage: scripts/results_autopilot.sh AUG_SIM OUTDIR   (metrics into OUTDIR/T<T>/, Markdown to
 # stdout; also written between the autopilot markers of docs/autopilot-rate.md and README.md)
 set -euo pipefail
@@ -19,7 +19,7 @@ import csv, math, os, sys
 deg = 180 / math.pi
 out = sys.argv[1]
 Ts = ["0.25", "1", "4"]
-order = ["lqi", "stw", "vgstw", "pilot"]
+order = ["lqi", "sliding", "stw", "vgstw", "pilot"]
 runs = {}
 for T in Ts:
     for r in csv.DictReader(open(os.path.join(out, "T" + T, "metrics.csv"))):

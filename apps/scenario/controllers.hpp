@@ -3,6 +3,7 @@
 // [controllers.<name>] (the paper's single loop) and [cascade.<name>] (the cascade), each loop's
 // algorithm and gains (docs/scenarios.md).
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -101,14 +102,17 @@ inline sim::SingleLoopSpec read_controller(Section s, const std::string& name,
   return c;
 }
 
-/// outer_law and its table: [cascade.<name>.lqi] (weights; the gains are designed for the run's
-/// outer sample time in sim::design_outer_lqi) or [cascade.<name>.pilot].
+/// outer_law and its tables: [cascade.<name>.lqi] (weights of lqi and sliding),
+/// [cascade.<name>.sliding] (the super-twisting gains) or [cascade.<name>.pilot]. The lqi and
+/// sliding gains are designed for the run's outer sample time in sim::design_outer_law.
 inline void read_outer_law(Section& s, sim::CascadeSpec& c) {
   auto& p = c.params;
   p.outer_law = s.choice("outer_law", control::OuterLaw::super_twisting);
-  Section lqi = s.section("lqi"), pilot = s.section("pilot");
-  if (p.outer_law == control::OuterLaw::lqi) {
-    control::LqiDesign& d = c.lqi;
+  Section lqi = s.section("lqi"), sliding = s.section("sliding"), pilot = s.section("pilot");
+  const bool designed =
+      p.outer_law == control::OuterLaw::lqi || p.outer_law == control::OuterLaw::sliding;
+  if (designed) {
+    control::LqiDesign& d = c.outer_design.lqi;
     if (lqi.has("q_theta")) d.q_theta = lqi.positive("q_theta", 0);
     d.q_omega = lqi.number("q_omega", d.q_omega);
     if (!(d.q_omega >= 0)) lqi.fail("q_omega", "must be >= 0 [s^2/rad^2]");
@@ -118,8 +122,15 @@ inline void read_outer_law(Section& s, sim::CascadeSpec& c) {
     if (!(d.integral_dead_zone >= 0 && d.integral_dead_zone < 10 * kDeg))
       lqi.fail("integral_dead_zone_deg", "must lie in [0, 10) [deg]");
     // Placeholders until the run designs the gains: the cascade validates as complete.
-    p.lqi.T = 1;
-    p.lqi.r_p1_max = p.r_p1_max;
+    p.sliding.lqi.T = 1;
+    p.sliding.lqi.r_p1_max = p.r_p1_max;
+  }
+  if (p.outer_law == control::OuterLaw::sliding) {
+    auto& d = c.outer_design;
+    d.k1 = sliding.number("k1", d.k1);
+    if (!(d.k1 >= 0 && std::isfinite(d.k1))) sliding.fail("k1", "must be >= 0 [m^0.5/s]");
+    d.k2 = sliding.number("k2", d.k2);
+    if (!(d.k2 >= 0 && std::isfinite(d.k2))) sliding.fail("k2", "must be >= 0 [m/s^2]");
   }
   if (p.outer_law == control::OuterLaw::pilot) {
     p.pilot.k_p = pilot.positive("k_p", p.pilot.k_p);
@@ -129,6 +140,7 @@ inline void read_outer_law(Section& s, sim::CascadeSpec& c) {
       pilot.fail(st.error().field, to_message(st.error()));
   }
   lqi.done();
+  sliding.done();
   pilot.done();
 }
 

@@ -73,6 +73,26 @@ TEST_CASE("autopilot cycle: the LQI designed for T settles at 0.25, 1 and 4 s",
   }
 }
 
+TEST_CASE("autopilot cycle: the discrete super-twisting law designed for T settles too",
+          "[apps][autopilot]") {
+  const aug::sim::Scenario sc = aug::apps::read_scenario_file(kFile);
+  const struct { double T, settle; } cases[] = {{0.25, 9.0}, {1.0, 11.0}, {4.0, 21.0}};
+  for (const auto& c : cases) {
+    INFO("T = " << c.T << " s");
+    const auto out = fly(sc, "sliding", c.T);
+    CHECK(out.result.status != aug::sim::RunStatus::envelope);
+    CHECK(out.metrics.theta_settling_time <= c.settle);
+    CHECK(out.metrics.theta_sse <= 1e-3 * kDeg);
+  }
+  // With k1 = k2 = 0 the sliding law is the LQI, command for command: the same metrics.
+  aug::sim::Scenario zero = sc;
+  for (auto& spec : zero.cascades)
+    spec.outer_design.k1 = spec.outer_design.k2 = 0;
+  const auto a = fly(zero, "sliding", 1.0), b = fly(sc, "lqi", 1.0);
+  CHECK(a.metrics.theta_settling_time == b.metrics.theta_settling_time);
+  CHECK(a.metrics.theta_sse == b.metrics.theta_sse);
+}
+
 TEST_CASE("autopilot cycle: the 4 Hz super-twisting gains do not settle at 1 s",
           "[apps][autopilot]") {
   // What the LQI above is measured against: the same cascade with the sliding outer loop.

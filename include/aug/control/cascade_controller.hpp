@@ -32,11 +32,13 @@
 // integral over the interval is the fast-rate one. N = 1 is the single-rate controller, bit for
 // bit. continuous() is the continuous-time law and knows no sample times.
 //
-// Outer laws for the autopilot's own cycle (docs/autopilot-rate.md): outer_law = lqi or pilot
-// replaces the sliding outer loop (and xi) by a law designed for the outer sample time
-// T = N dt: the discrete LQI (lqi_pitch_controller.hpp) or the operators' tan-pitch nudge
-// (pilot_pitch_controller.hpp). Either returns r_c at each outer sample; the command filter, the
-// inner loop and the buoyancy loop are the same. They are sampled laws: continuous() holds.
+// Outer laws for the autopilot's own cycle (docs/autopilot-rate.md): outer_law = lqi, sliding or
+// pilot replaces the sliding outer loop (and xi) by a law designed for the outer sample time
+// T = N dt: the discrete LQI, the discrete super-twisting law on the LQI's surface
+// (discrete_sliding_pitch_controller.hpp; with k1 = k2 = 0 and C = 0 it is the LQI to the bit,
+// so one law serves both) or the operators' tan-pitch nudge (pilot_pitch_controller.hpp). Either
+// returns r_c at each outer sample; the command filter, the inner loop and the buoyancy loop are
+// the same. They are sampled laws: continuous() holds.
 
 #include <Eigen/Core>
 #include <limits>
@@ -44,8 +46,8 @@
 #include "aug/control/buoyancy_controller.hpp"
 #include "aug/control/command_filter.hpp"
 #include "aug/control/control_sample.hpp"
+#include "aug/control/discrete_sliding_pitch_controller.hpp"
 #include "aug/control/disturbance_bound_model.hpp"
-#include "aug/control/lqi_pitch_controller.hpp"
 #include "aug/control/pilot_pitch_controller.hpp"
 #include "aug/control/pitch_controller.hpp"
 #include "aug/model/flow_anchor.hpp"
@@ -56,7 +58,8 @@ namespace aug::control {
 /// What sets the mass-position command r_c at each outer sample.
 enum class OuterLaw {
   super_twisting,  ///< the sliding loop on s1_bar = s1 - xi (the paper's algorithms)
-  lqi,             ///< discrete LQ with integral action, designed for T (LqiPitchParams)
+  lqi,             ///< discrete LQ with integral action, designed for T (sliding.lqi)
+  sliding,         ///< discrete super-twisting on the LQI's surface, designed for T
   pilot,           ///< the operators' tan-pitch nudge per cycle (PilotPitchParams)
 };
 
@@ -86,7 +89,8 @@ struct CascadeParams {
   DisturbanceBoundModel<Scalar> inner_bounds{};
   DisturbanceBoundModel<Scalar> buoyancy_bounds{};
   OuterLaw outer_law = OuterLaw::super_twisting;
-  LqiPitchParams<Scalar> lqi{};      ///< outer_law = lqi: designed for T = outer_decimation dt
+  /// outer_law = lqi (k1 = k2 = 0, C = 0) or sliding: designed for T = outer_decimation dt.
+  DiscreteSlidingParams<Scalar> sliding{};
   PilotPitchParams<Scalar> pilot{};  ///< outer_law = pilot
 
   Status validate() const noexcept {
@@ -127,7 +131,7 @@ struct CascadeParams {
 
   // Out of line: keeps the law's checks off the stack frame of init() (MCU start-up stack).
   [[gnu::noinline]] Status validate_outer_law() const noexcept {
-    if (outer_law == OuterLaw::lqi) return lqi.validate();
+    if (outer_law == OuterLaw::lqi || outer_law == OuterLaw::sliding) return sliding.validate();
     if (outer_law == OuterLaw::pilot) return pilot.validate();
     return Ok{};
   }
@@ -186,7 +190,8 @@ class CascadeController {
       filter_state_ = {x[state::r_p1], Scalar(0)};
       started_ = true;
       // The LQI's integral set so that its first command is where the mass is (no jump).
-      if (p_.outer_law == OuterLaw::lqi && !lqi_.bumpless_start(x, ref.pitch)) {
+      if ((p_.outer_law == OuterLaw::lqi || p_.outer_law == OuterLaw::sliding) &&
+          !sliding_.bumpless_start(x, ref.pitch)) {
         fault_ = true;
         return hold(out);
       }
@@ -320,7 +325,7 @@ class CascadeController {
   }
 
   bool fault() const noexcept {
-    return fault_ || outer_.fault() || inner_.fault() || buoyancy_.fault() || lqi_.fault() ||
+    return fault_ || outer_.fault() || inner_.fault() || buoyancy_.fault() || sliding_.fault() ||
            pilot_.fault();
   }
   /// Clears the fault flags; integrals and filter are kept.
@@ -329,14 +334,14 @@ class CascadeController {
     outer_.clear_fault();
     inner_.clear_fault();
     buoyancy_.clear_fault();
-    lqi_.clear_fault();
+    sliding_.clear_fault();
     pilot_.clear_fault();
   }
   void reset() noexcept {
     outer_.reset();
     inner_.reset();
     buoyancy_.reset();
-    lqi_.reset();
+    sliding_.reset();
     pilot_.reset();
     outer_at_limit_ = false;
     filter_state_ = {};
@@ -358,22 +363,23 @@ class CascadeController {
  private:
   // Out of line, like validate_outer_law().
   [[gnu::noinline]] Status init_outer_law(const Params& p) noexcept {
-    if (p.outer_law == OuterLaw::lqi) return lqi_.init(p.lqi);
+    if (p.outer_law == OuterLaw::lqi || p.outer_law == OuterLaw::sliding)
+      return sliding_.init(p.sliding);
     if (p.outer_law == OuterLaw::pilot) return pilot_.init(p.pilot);
     return Ok{};
   }
 
-  // The outer sample of an lqi or pilot outer law: r_c from the law, at the rail or not. The
-  // LQI's gains hold for its design's T only: another outer step is refused (a fault).
+  // The outer sample of an lqi, sliding or pilot outer law: r_c from the law, at the rail or not.
+  // The LQI's gains hold for its design's T only: another outer step is refused (a fault).
   bool sampled_outer_law(const State& x, const PitchReference<Scalar>& ref,
                          Scalar dt_outer) noexcept {
-    if (p_.outer_law == OuterLaw::lqi) {
-      const Scalar dT = dt_outer - p_.lqi.T;
-      if (!((dT < Scalar(0) ? -dT : dT) <= Scalar(1e-6) * p_.lqi.T)) {
+    if (p_.outer_law != OuterLaw::pilot) {
+      const Scalar T = p_.sliding.lqi.T, dT = dt_outer - T;
+      if (!((dT < Scalar(0) ? -dT : dT) <= Scalar(1e-6) * T)) {
         fault_ = true;
         return false;
       }
-      const auto o = lqi_.update(x, ref);
+      const auto o = sliding_.update(x, ref);
       if (o.held) return false;
       r_c_ = o.r_c;
       outer_at_limit_ = o.at_rail;
@@ -495,9 +501,9 @@ class CascadeController {
   detail::SlidingChannel<Scalar> outer_{}, inner_{};
   CommandFilter<Scalar> filter_{};
   BuoyancyController<Scalar> buoyancy_{};
-  LqiPitchController<Scalar> lqi_{};      // outer_law = lqi
-  PilotPitchController<Scalar> pilot_{};  // outer_law = pilot
-  bool outer_at_limit_ = false;           // the lqi or pilot law's r_c at the rail
+  DiscreteSlidingPitchController<Scalar> sliding_{};  // outer_law = lqi or sliding
+  PilotPitchController<Scalar> pilot_{};              // outer_law = pilot
+  bool outer_at_limit_ = false;                       // the lqi or pilot law's r_c at the rail
   FilterState<Scalar> filter_state_{};
   // The flow of the measured states, successive samples near one another: libm now and then.
   FlowAnchor<Scalar> anchor_{};

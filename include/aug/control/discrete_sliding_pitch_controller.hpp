@@ -23,6 +23,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "aug/control/lqi_pitch_controller.hpp"
 
@@ -320,7 +321,8 @@ class DiscreteSlidingPitchController {
     const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx0 =
         detail::pitch_deviation(x, ref, l, Scalar(0));
     const Scalar q = (l.r_p1_trim - l.K.dot(dx0) - x[state::r_p1]) / k_q;
-    if (!is_finite(q)) return Error{"x", "state or reference not finite", static_cast<double>(q)};
+    if (!is_finite(q))  // (not converted: no double on an MCU's per-sample path)
+      return Error{"x", "state or reference not finite", std::numeric_limits<double>::quiet_NaN()};
     const Scalar s = p_.C.dot(detail::pitch_deviation(x, ref, l, q));
     const Scalar sigma = p_.lambda * s, T = l.T;
     const Scalar sg = sigma > Scalar(0) ? Scalar(1) : (sigma < Scalar(0) ? Scalar(-1) : Scalar(0));
@@ -334,7 +336,8 @@ class DiscreteSlidingPitchController {
       const Scalar ss = s > Scalar(0) ? Scalar(1) : (s < Scalar(0) ? Scalar(-1) : Scalar(0));
       z = p_.k1 * sqrt(abs_s) * ss;
     }
-    if (!is_finite(z)) return Error{"x", "state or reference not finite", static_cast<double>(z)};
+    if (!is_finite(z))  // (not converted: no double on an MCU's per-sample path)
+      return Error{"x", "state or reference not finite", std::numeric_limits<double>::quiet_NaN()};
     q_ = q;
     z_ = z;
     return Ok{};

@@ -76,9 +76,10 @@ struct EnumNames<control::Algorithm> {
 };
 template <>
 struct EnumNames<control::OuterLaw> {
-  static constexpr NameList<control::OuterLaw, 3> list{
+  static constexpr NameList<control::OuterLaw, 4> list{
       {{control::OuterLaw::super_twisting, "super_twisting"},
        {control::OuterLaw::lqi, "lqi"},
+       {control::OuterLaw::sliding, "sliding"},
        {control::OuterLaw::pilot, "pilot"}}};
 };
 template <>

@@ -271,29 +271,38 @@ RunOutcome fly_estimated(const Scenario& sc, Loop& loop, const ClosedLoopOptions
 }
 }  // namespace detail
 
-/// The outer LQI of cascade `spec` designed for this run: its sample time T = the outer sample
-/// time (after any command-line change), the model's trim of the reference, the cascade's
-/// command filter and rail. One design function, so the gains always fit the rate flown.
-inline control::LqiPitchParams<double> design_outer_lqi(const Scenario& sc, const CascadeSpec& spec,
-                                                        const control::CascadeParams<double>& p) {
-  control::LqiDesign d = spec.lqi;
-  d.T = p.outer_decimation * sc.loop.sample_time;
-  d.nominal = p.nominal;
+/// The outer law of cascade `spec` (lqi or sliding) designed for this run: its sample time T =
+/// the outer sample time (after any command-line change), the model's trim of the reference, the
+/// cascade's command filter and rail. One design function, so the gains always fit the rate
+/// flown. The LQI is the sliding law with k1 = k2 = 0 and no surface (the same commands).
+inline control::DiscreteSlidingParams<double> design_outer_law(
+    const Scenario& sc, const CascadeSpec& spec, const control::CascadeParams<double>& p) {
+  control::DiscreteSlidingDesign d = spec.outer_design;
+  d.lqi.T = p.outer_decimation * sc.loop.sample_time;
+  d.lqi.nominal = p.nominal;
   const auto trim = compute_trim(p.nominal, sc.reference.glide_angle, sc.reference.speed);
   if (!trim) throw std::invalid_argument("reference: " + to_message(trim.error()));
-  d.trim = trim.value();
-  d.mass = MassModel::command_filter;
-  d.filter = p.filter;
-  d.r_p1_max = p.r_p1_max;
-  if (!(d.q_theta > 0)) d.q_theta = lqi_q_theta(d.T);
-  const auto designed = control::design_lqi<double>(d);
-  if (!designed) {
+  d.lqi.trim = trim.value();
+  d.lqi.mass = MassModel::command_filter;
+  d.lqi.filter = p.filter;
+  d.lqi.r_p1_max = p.r_p1_max;
+  if (!(d.lqi.q_theta > 0)) d.lqi.q_theta = lqi_q_theta(d.lqi.T);
+  const auto fail = [&](const char* table, const Error& e) {
     char t[32];
-    std::snprintf(t, sizeof t, "%.6g", d.T);
-    throw std::invalid_argument("cascade." + spec.name + ".lqi: the design at T = " + t +
-                                " s failed: " + to_message(designed.error()));
+    std::snprintf(t, sizeof t, "%.6g", d.lqi.T);
+    throw std::invalid_argument("cascade." + spec.name + "." + table + ": the design at T = " + t +
+                                " s failed: " + to_message(e));
+  };
+  control::DiscreteSlidingParams<double> out;
+  if (p.outer_law == control::OuterLaw::sliding) {
+    const auto designed = control::design_discrete_sliding<double>(d);
+    if (!designed) fail("sliding", designed.error());
+    return designed.value().params;
   }
-  return designed.value().params;
+  const auto designed = control::design_lqi<double>(d.lqi);
+  if (!designed) fail("lqi", designed.error());
+  out.lqi = designed.value().params;  // C = 0, lambda = 0, k1 = k2 = 0: the LQI
+  return out;
 }
 
 template <class Record>
@@ -320,7 +329,8 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
     throw std::invalid_argument("cascade." + name +
                                 ": outer_law = " + std::string(name_of(params.outer_law)) +
                                 " is a sampled law: mode continuous cannot fly it");
-  if (params.outer_law == control::OuterLaw::lqi) params.lqi = design_outer_lqi(sc, spec, params);
+  if (params.outer_law == control::OuterLaw::lqi || params.outer_law == control::OuterLaw::sliding)
+    params.sliding = design_outer_law(sc, spec, params);
   const auto created = control::CascadeController<double>::create(params);
   if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
   auto loop = created.value();

@@ -47,11 +47,12 @@ struct SingleLoopSpec {
 struct CascadeSpec {
   std::string name;
   control::CascadeParams<double> params{};  ///< [cascade.<name>]
-  /// outer_law = lqi: the weights of [cascade.<name>.lqi]; the rest of the design (T, trim,
-  /// model, filter, rail) is the run's, in design_outer_lqi(). q_theta 0: lqi_q_theta(T).
-  control::LqiDesign lqi = [] {
-    control::LqiDesign d;
-    d.q_theta = 0;
+  /// outer_law = lqi or sliding: the weights of [cascade.<name>.lqi] and the gains of
+  /// [cascade.<name>.sliding]; the rest of the design (T, trim, model, filter, rail) is the
+  /// run's, in design_outer_law(). q_theta 0: lqi_q_theta(T).
+  control::DiscreteSlidingDesign outer_design = [] {
+    control::DiscreteSlidingDesign d;
+    d.lqi.q_theta = 0;
     return d;
   }();
 };
