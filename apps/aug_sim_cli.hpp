@@ -80,7 +80,8 @@ inline std::unique_ptr<CLI::App> make_sim_cli(SimOptions& o) {
   using sim_cli_detail::names_of;
   auto app = std::make_unique<CLI::App>(
       "Closed-loop simulation of the glider's sliding-mode pitch and buoyancy control.\n"
-      "Writes DIR/<scenario>_<controller>.csv (one row per control sample) and DIR/metrics.csv\n"
+      "Writes DIR/<scenario>_<controller>.csv (one row per 0.1 s of simulated time unless the file "
+      "or --thin says) and DIR/metrics.csv\n"
       "(and DIR/yos.csv for missions: one row per yo).\n"
       "Exit 0 when every run completes, 1 when a run fails or leaves the envelope, 2 on usage\n"
       "errors (bad option, unknown scenario, malformed scenario file, unwritable DIR).");
