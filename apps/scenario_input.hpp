@@ -189,8 +189,10 @@ inline std::string scenario_parser_text(const std::string& file, const std::stri
     std::size_t k = end;
     while (k < n && (text[k] == ' ' || text[k] == '\t'))
       ++k;
-    if (k < n && !(text[k] == '\n' || text[k] == '\r' || text[k] == '#' || text[k] == ',' ||
-                   text[k] == ']' || text[k] == '}'))
+    // (A non-ASCII character there is refused as such by the scan, with its code.)
+    if (k < n && !non_ascii(k) &&
+        !(text[k] == '\n' || text[k] == '\r' || text[k] == '#' || text[k] == ',' ||
+          text[k] == ']' || text[k] == '}'))
       fail(k,
            "more after a value on its line (TOML allows a comma, a closing bracket, a "
            "comment or the line's end)");

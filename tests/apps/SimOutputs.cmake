@@ -32,6 +32,8 @@ function(expect_files dir)
   endif()
 endfunction()
 
+# expect_trace(<file> [<lines>]): the header, a full first row, and at least 100 lines (or exactly
+# <lines>: the default recording of 10 Hz).
 function(expect_trace file)
   file(STRINGS ${file} first LIMIT_COUNT 1)
   if(NOT "${first}" STREQUAL "${header}")
@@ -39,7 +41,9 @@ function(expect_trace file)
   endif()
   file(STRINGS ${file} lines LIMIT_COUNT 200)
   list(LENGTH lines n)
-  if(n LESS 100)
+  if(ARGC GREATER 1 AND NOT n EQUAL ARGV1)
+    fail("${file}: ${n} lines, expected ${ARGV1}")
+  elseif(ARGC EQUAL 1 AND n LESS 100)
     fail("${file}: only ${n} lines")
   endif()
   list(GET lines 1 row)
@@ -96,7 +100,8 @@ set(traces nominal_stw.csv nominal_vgstw.csv)
 if(CASE STREQUAL "outputs")
   # The paper's single loop with the paper's step leaves the envelope early: exit 1, but every
   # file is written.
-  run_sim(1 out err --scenario nominal --structure paper --pitch-reference step --out ${WORK}/paper1)
+  run_sim(1 out err --scenario nominal --structure paper --pitch-reference step --thin 1
+          --out ${WORK}/paper1)
   expect_files(${WORK}/paper1 ${traces} metrics.csv)
   foreach(t ${traces})
     expect_trace(${WORK}/paper1/${t})
@@ -107,15 +112,17 @@ if(CASE STREQUAL "outputs")
   if(NOT out MATCHES "envelope")
     fail("the summary table does not report the envelope exit:\n${out}")
   endif()
-  run_sim(1 out err --scenario nominal --structure paper --pitch-reference step --out ${WORK}/paper2)
+  run_sim(1 out err --scenario nominal --structure paper --pitch-reference step --thin 1
+          --out ${WORK}/paper2)
   expect_files(${WORK}/paper2 ${traces} metrics.csv)
   expect_same_folders(${WORK}/paper1 ${WORK}/paper2)
 
-  # The default structure (cascade) flies: exit 0, status ok. Shortened to keep the files small.
+  # The default structure (cascade) flies: exit 0, status ok. Shortened to keep the files small;
+  # recorded at the default 10 Hz: the header, t = 0, 0.1, ..., 3 s (31 rows).
   run_sim(0 out err --scenario nominal --duration 3 --out ${WORK}/cascade1)
   expect_files(${WORK}/cascade1 ${traces} metrics.csv)
   foreach(t ${traces})
-    expect_trace(${WORK}/cascade1/${t})
+    expect_trace(${WORK}/cascade1/${t} 32)
   endforeach()
   expect_metrics(${WORK}/cascade1/metrics.csv "^nominal,cascade,stw,rk4,sampled,ok,given,3,nan,"
                  "^nominal,cascade,vgstw,rk4,sampled,ok,given,3,nan,")

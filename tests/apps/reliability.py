@@ -78,13 +78,17 @@ out = os.path.join(WORK, "out")
 if CASE == "too_big":
     # Refused up front with the numbers and the fix; nothing is written; quick.
     t0 = time.time()
+    # At the default 10 Hz recording and at every sample.
     p = run("--scenario", "nominal", "--duration", "1e6", "--out", out, rc=2)
+    expect(p.stderr, "nominal.toml", "1e+07 rows", "--thin 100)", "beyond the limit of 2 GB",
+           "use --thin ")
+    p = run("--scenario", "nominal", "--duration", "1e6", "--thin", "1", "--out", out, rc=2)
     expect(p.stderr, "nominal.toml", "1e+09 rows", "GB", "beyond the limit of 2 GB",
            "use --thin ")
     p = run("--scenario", "nominal", "--duration", "1e7", "--out", out, rc=2)
     expect(p.stderr, "sample_time = 0.001: too many samples for the duration")
     # The suggested --thin is enough to pass the check (exercised on a short-sample run).
-    p = run("--scenario", "nominal", "--duration", "3000", "--out", out, rc=2)
+    p = run("--scenario", "nominal", "--duration", "3000", "--thin", "1", "--out", out, rc=2)
     expect(p.stderr, "use --thin 2 ")
     if files(out):
         fail(f"files written despite the refusal: {files(out)}")
