@@ -215,6 +215,42 @@ TEST_CASE("LQI: anti-windup at the rail", "[lqi]") {
   }
 }
 
+TEST_CASE("LQI: a servo drive's reach per cycle", "[lqi]") {
+  LqiPitchParams<double> p;
+  p.T = 4.0;
+  p.K[6] = -0.01;  // r_c = 0.01 q
+  p.r_p1_max = 0.025;
+  p.drive_reach = 0.004;  // 1 mm/s over the 4 s cycle
+  auto c = LqiPitchController<double>::create(p).value();
+  GliderState<double> x = GliderState<double>::Zero();
+  const PitchReference<double> ref;
+  x[state::theta] = 0.25;  // q grows by 1 per update, the unclamped command by 10 mm
+  LqiSample<double> s = c.update(x, ref);  // q was 0: r_c = 0, then q = 1
+  CHECK(s.r_c == 0.0);
+  CHECK(c.integral() == Approx(1.0));
+  s = c.update(x, ref);  // asks 10 mm, the drive reaches 4 mm from the mass at 0
+  CHECK(s.r_c == Approx(0.004));
+  CHECK(s.at_rail);
+  CHECK_FALSE(s.integrating);  // frozen: integrating would push further out of reach
+  CHECK(c.integral() == Approx(1.0));
+  x[state::r_p1] = 0.004;  // the drive arrived: the window moves with the mass
+  s = c.update(x, ref);
+  CHECK(s.r_c == Approx(0.008));
+  CHECK_FALSE(s.integrating);
+  x[state::r_p1] = 0.023;  // far ahead of the 10 mm asked: the reach holds it at 19 mm
+  s = c.update(x, ref);
+  CHECK(s.r_c == Approx(0.019));
+  CHECK(s.integrating);  // the increment pulls the command towards the window
+  CHECK(c.update(x, ref).r_c == Approx(0.02));  // q = 2: within reach and rail
+  s = c.update(x, ref);                         // q = 3 asks 30 mm: the rail binds first
+  CHECK(s.r_c == Approx(0.025));
+  CHECK_FALSE(s.integrating);
+  x[state::theta] = -0.25;  // the error turns: integrating pulls the command back in
+  CHECK(c.update(x, ref).integrating);
+  p.drive_reach = -1e-3;
+  CHECK(std::string(p.validate().error().field) == "drive_reach");
+}
+
 TEST_CASE("LQI: the integrator's dead zone", "[lqi]") {
   LqiPitchParams<double> p;
   p.T = 4.0;

@@ -295,13 +295,14 @@ class DiscreteSlidingPitchController {
     // Equivalent control of the sampled model: (C Bd)^-1 (s+ - C Ad x), C Ad = K + lambda C.
     const Scalar u = l.r_p1_trim - l.K.dot(dx) + (s_next - ls);
     out.s_next = s_next;
-    out.r_c = detail::clamp_to_rail(u, l.r_p1_max);
+    const detail::CommandWindow<Scalar> win = detail::command_window(l, x[state::r_p1]);
+    out.r_c = win.clamp(u);
     out.at_rail = out.r_c != u;
-    const Scalar dq = detail::integral_increment(out.e, u, l);
+    const Scalar dq = detail::integral_increment(out.e, u, l, win);
     out.integrating = dq != Scalar(0);
     if (out.integrating) q_ += dq;
-    // z enters the next command as + T dz: frozen if that pushes further past the rail.
-    if (!detail::pushes_past_rail(u, T * (z_next - z_), l.r_p1_max)) z_ = z_next;
+    // z enters the next command as + T dz: frozen if that pushes further past the window.
+    if (!win.pushes_out(u, T * (z_next - z_))) z_ = z_next;
     out.q = q_;
     out.z = z_;
     out.fault = fault_;

@@ -13,10 +13,12 @@
 // The output is the moving-mass position command r_c, what the cascade's outer loop hands to
 // its command filter and inner loop (cascade_controller.hpp), so this law can take the outer
 // loop's place; with servo drives r_c is the drive's setpoint. The held model ignores r_p1 and
-// r_p1_dot (its K has zeros there). Anti-windup: the integral is frozen while r_c is at the rail
-// and integrating would push it further; an optional dead zone stops the integral for
-// |theta - theta_d| <= integral_dead_zone (a servo's position deadband otherwise makes the
-// integral hunt around it).
+// r_p1_dot (its K has zeros there). A servo drive that moves at a constant speed reaches only
+// drive_reach = T x speed in a cycle: the command is also kept within that of the measured mass,
+// so that the held model's r_p1[k+1] = r_c[k] stays true. Anti-windup: the integral is frozen
+// while r_c is at the rail or the reach and integrating would push it further; an optional dead
+// zone stops the integral for |theta - theta_d| <= integral_dead_zone (a servo's position deadband
+// otherwise makes the integral hunt around it).
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -42,6 +44,9 @@ struct LqiDesign {
   double r = 1e2;                        ///< weight on (r_c - r_p1*)^2 [1/m^2]
   double r_p1_max = 0.1;                 ///< rail |r_c| <= r_p1_max [m]
   double integral_dead_zone = 0.0;       ///< no integration for |e| <= this [rad]
+  /// With a constant-speed servo drive: the farthest the mass moves in one cycle, T times the
+  /// drive's speed [m]; the command stays within it of the measured mass. 0: no such limit.
+  double drive_reach = 0.0;
 };
 
 template <class Scalar>
@@ -55,6 +60,7 @@ struct LqiPitchParams {
   Scalar r_p1_trim{};             ///< mass position of the trim [m]
   Scalar r_p1_max = Scalar(0.1);  ///< rail [m]
   Scalar integral_dead_zone{};    ///< [rad], 0: none
+  Scalar drive_reach{};           ///< |r_c - r_p1| <= this [m], 0: none (a servo's cycle)
 
   Status validate() const noexcept {
     using aug::detail::is_finite;
@@ -72,6 +78,8 @@ struct LqiPitchParams {
     if (!is_finite(integral_dead_zone) || integral_dead_zone < Scalar(0))
       return Error{"integral_dead_zone", "must be >= 0 and finite",
                    static_cast<double>(integral_dead_zone)};
+    if (!is_finite(drive_reach) || drive_reach < Scalar(0))
+      return Error{"drive_reach", "must be >= 0 and finite [m]", static_cast<double>(drive_reach)};
     return Ok{};
   }
 };
@@ -146,6 +154,7 @@ Result<LqiDesignResult<Scalar>> design_lqi(const LqiDesign& d) noexcept {
   p.r_p1_trim = static_cast<Scalar>(d.trim.r_p1);
   p.r_p1_max = static_cast<Scalar>(d.r_p1_max);
   p.integral_dead_zone = static_cast<Scalar>(d.integral_dead_zone);
+  p.drive_reach = static_cast<Scalar>(d.drive_reach);
   const Status st = p.validate();
   if (!st) return st.error();
   return out;
@@ -174,25 +183,38 @@ Eigen::Matrix<Scalar, kSampledPitchStates, 1> pitch_deviation(const GliderState<
   return dx;
 }
 
+// Where the command may go this cycle: the rail, and within a servo drive's reach of the mass.
 template <class Scalar>
-Scalar clamp_to_rail(Scalar u, Scalar r_max) noexcept {
-  return u > r_max ? r_max : (u < -r_max ? -r_max : u);
-}
+struct CommandWindow {
+  Scalar lo{}, hi{};
 
-// True when the unclamped command u is past the rail and a change du would push it further.
+  Scalar clamp(Scalar u) const noexcept { return u > hi ? hi : (u < lo ? lo : u); }
+  // True when the unclamped command u is past the window and a change du would push it further.
+  bool pushes_out(Scalar u, Scalar du) const noexcept {
+    return (u > hi && du > Scalar(0)) || (u < lo && du < Scalar(0));
+  }
+};
+
 template <class Scalar>
-bool pushes_past_rail(Scalar u, Scalar du, Scalar r_max) noexcept {
-  return (u > r_max && du > Scalar(0)) || (u < -r_max && du < Scalar(0));
+CommandWindow<Scalar> command_window(const LqiPitchParams<Scalar>& p, Scalar r_p1) noexcept {
+  CommandWindow<Scalar> w{-p.r_p1_max, p.r_p1_max};
+  if (p.drive_reach > Scalar(0)) {
+    const Scalar lo = r_p1 - p.drive_reach, hi = r_p1 + p.drive_reach;
+    if (lo > w.lo) w.lo = lo < w.hi ? lo : w.hi;
+    if (hi < w.hi) w.hi = hi > w.lo ? hi : w.lo;
+  }
+  return w;
 }
 
 // The integral's increment for the error e: none in the dead zone, none while the unclamped
-// command u is past the rail and the increment would push it further (r_c changes by -K_q dq).
+// command u is past the window and the increment would push it further (r_c changes by -K_q dq).
 template <class Scalar>
-Scalar integral_increment(Scalar e, Scalar u, const LqiPitchParams<Scalar>& p) noexcept {
+Scalar integral_increment(Scalar e, Scalar u, const LqiPitchParams<Scalar>& p,
+                          const CommandWindow<Scalar>& w) noexcept {
   const Scalar abs_e = e < Scalar(0) ? -e : e;
   const Scalar dq = abs_e <= p.integral_dead_zone ? Scalar(0) : p.T * e;
   const Scalar du = -p.K[kSampledPitchStates - 1] * dq;
-  return pushes_past_rail(u, du, p.r_p1_max) ? Scalar(0) : dq;
+  return w.pushes_out(u, du) ? Scalar(0) : dq;
 }
 }  // namespace detail
 
@@ -202,7 +224,7 @@ struct LqiSample {
   Scalar r_c{};              ///< moving-mass position command, on the rail [m]
   Scalar e{};                ///< pitch error theta - theta_d [rad]
   Scalar q{};                ///< the integral after this update [rad s]
-  bool at_rail = false;      ///< the unclamped command was beyond the rail
+  bool at_rail = false;      ///< the unclamped command was beyond the rail or the drive's reach
   bool integrating = false;  ///< the integral advanced (not frozen, not in the dead zone)
   bool held = false;         ///< refused (non-finite input): r_c is the previous accepted command
   bool fault = false;        ///< a sample was refused since create() or reset() (sticky)
@@ -246,10 +268,11 @@ class LqiPitchController {
     const Scalar u = p_.r_p1_trim - p_.K.dot(dx);
     LqiSample<Scalar> out;
     out.e = e;
-    out.r_c = detail::clamp_to_rail(u, p_.r_p1_max);
+    const detail::CommandWindow<Scalar> w = detail::command_window(p_, x[state::r_p1]);
+    out.r_c = w.clamp(u);
     out.at_rail = out.r_c != u;
     // Dead zone, then conditional integration (anti-windup).
-    const Scalar dq = detail::integral_increment(e, u, p_);
+    const Scalar dq = detail::integral_increment(e, u, p_, w);
     out.integrating = dq != Scalar(0);
     if (out.integrating) q_ += dq;
     out.q = q_;

@@ -36,7 +36,7 @@ inline constexpr int kSampledPitchStates = 7;
 
 /// Plant states the model keeps (4 or 6).
 constexpr int plant_states(MassModel m) noexcept {
-  return m == MassModel::command_filter ? 6 : 4;
+  return m == MassModel::held ? 4 : 6;
 }
 
 struct SampledPitchModel {
@@ -46,7 +46,8 @@ struct SampledPitchModel {
   int n = 7;     ///< states used: plant_states(mass) + 1 (the integral is state n - 1)
   double T = 0;  ///< sample time [s]
   Trim<double> trim{};
-  /// Continuous plant x_dot = A x + B r_c around the trim (first n - 1 rows and columns).
+  /// Continuous plant around the trim: x_dot = A x + B r_c (command filter, 6 states) or the 4
+  /// locked-mass states with B the effect of r_p1 (held).
   Mat A = Mat::Zero();
   Vec B = Vec::Zero();
   /// Sampled, with the integral: x[k+1] = Ad x[k] + Bd (r_c[k] - r_p1_trim), first n states.
@@ -97,37 +98,32 @@ inline Result<SampledPitchModel> sample_pitch_model(
     s.A.topLeftCorner<6, 6>() = numerical_jacobian<6>(
         [&](const Eigen::Matrix<double, 6, 1>& y) { return f(y, r0); }, y0, h);
     s.B.head<6>() = (f(y0, r0 + h) - f(y0, r0 - h)) / (2 * h);
+    const auto d = zero_order_hold<double, 6, 1>(s.A.topLeftCorner<6, 6>(), s.B.head<6>(), T);
+    if (!d) return d.error();
+    s.Ad.topLeftCorner<6, 6>() = d.value().Ad;
+    s.Bd.head<6>() = d.value().Bd;
   } else {
-    // y = [theta, omega2, v1, v3], the mass at rest at the input r_p1.
-    auto f = [&](const Eigen::Vector4d& y, double r) {
+    // [theta, omega2, v1, v3] with the mass locked, r_p1 its input.
+    s.A.topLeftCorner<4, 4>() = locked_mass_jacobian(m, x0);
+    auto f = [&](double r) {
       GliderState<double> x = x0;
-      for (int i = 0; i < 4; ++i)
-        x[idx[i]] = y[i];
       x[state::r_p1] = r;
       const GliderState<double> dx = m.derivative(0, x, GliderInput<double>::Zero());
-      Eigen::Vector4d d;
+      Eigen::Vector4d y;
       for (int i = 0; i < 4; ++i)
-        d[i] = dx[idx[i]];
-      return d;
+        y[i] = dx[idx[i]];
+      return y;
     };
-    Eigen::Vector4d y0;
-    for (int i = 0; i < 4; ++i)
-      y0[i] = x0[idx[i]];
     const double r0 = trim.r_p1;
-    s.A.topLeftCorner<4, 4>() =
-        numerical_jacobian<4>([&](const Eigen::Vector4d& y) { return f(y, r0); }, y0, h);
-    s.B.head<4>() = (f(y0, r0 + h) - f(y0, r0 - h)) / (2 * h);
+    s.B.head<4>() = (f(r0 + h) - f(r0 - h)) / (2 * h);
+    const auto d = zero_order_hold<double, 4, 1>(Eigen::Matrix4d(s.A.topLeftCorner<4, 4>()),
+                                                 Eigen::Vector4d(s.B.head<4>()), T);
+    if (!d) return d.error();
+    s.Ad.topLeftCorner<4, 4>() = d.value().Ad;
+    s.Bd.head<4>() = d.value().Bd;
   }
   const int np = plant_states(mass);
   s.n = np + 1;
-  // ZOH of the 6-state block: the held model's unused states have zero rows and columns, so
-  // its first 4 x 4 block is the ZOH of the 4 states alone.
-  const auto d = zero_order_hold<double, 6, 1>(s.A.topLeftCorner<6, 6>(), s.B.head<6>(), T);
-  if (!d) return d.error();
-  s.Ad.setZero();
-  s.Bd.setZero();
-  s.Ad.topLeftCorner(np, np) = d.value().Ad.topLeftCorner(np, np);
-  s.Bd.head(np) = d.value().Bd.head(np);
   s.Ad(np, 0) = T;  // q[k+1] = q[k] + T (theta[k] - theta_d)
   s.Ad(np, np) = 1;
   if (!s.Ad.allFinite() || !s.Bd.allFinite())

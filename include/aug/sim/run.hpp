@@ -283,7 +283,11 @@ inline control::DiscreteSlidingParams<double> design_outer_law(
   const auto trim = compute_trim(p.nominal, sc.reference.glide_angle, sc.reference.speed);
   if (!trim) throw std::invalid_argument("reference: " + to_message(trim.error()));
   d.lqi.trim = trim.value();
-  d.lqi.mass = MassModel::command_filter;
+  // A servo drive takes the mass to its setpoint (the held model) and reaches T x its speed in a
+  // cycle; ideal drives follow the cascade's command filter.
+  const ActuatorSpec& drive = sc.loop.actuators;
+  d.lqi.mass = drive.servo() ? MassModel::held : MassModel::command_filter;
+  if (drive.servo()) d.lqi.drive_reach = d.lqi.T * drive.mass_speed;
   d.lqi.filter = p.filter;
   d.lqi.r_p1_max = p.r_p1_max;
   if (!(d.lqi.q_theta > 0)) d.lqi.q_theta = lqi_q_theta(d.lqi.T);
