@@ -10,14 +10,18 @@ install(TARGETS aug_trim aug_linearize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDI
 if(AUG_WITH_SUNDIALS)
   find_package(tomlplusplus REQUIRED)
   find_package(Threads REQUIRED)
+  # The simulation compiled once for the apps and the scenario tests (run_scenario.hpp says why).
+  add_library(aug_scenario_run STATIC run_scenario.cpp)
+  target_include_directories(aug_scenario_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(aug_scenario_run PUBLIC aug::aug aug::cvode PRIVATE aug_project_options)
   add_executable(aug_sim aug_sim.cpp)
-  target_link_libraries(aug_sim PRIVATE aug::aug aug::cvode CLI11::CLI11 tomlplusplus::tomlplusplus
+  target_link_libraries(aug_sim PRIVATE aug_scenario_run CLI11::CLI11 tomlplusplus::tomlplusplus
                                         Threads::Threads aug_project_options)
   target_compile_definitions(
     aug_sim PRIVATE AUG_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios"
                     AUG_INSTALL_SCENARIO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aug/scenarios")
   add_executable(aug_mc aug_mc.cpp)
-  target_link_libraries(aug_mc PRIVATE aug::aug aug::cvode CLI11::CLI11 tomlplusplus::tomlplusplus
+  target_link_libraries(aug_mc PRIVATE aug_scenario_run CLI11::CLI11 tomlplusplus::tomlplusplus
                                        Threads::Threads aug_project_options)
   target_compile_definitions(
     aug_mc PRIVATE AUG_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios"
@@ -28,7 +32,7 @@ if(AUG_WITH_SUNDIALS)
   find_package(NLopt CONFIG QUIET)
   if(TARGET NLopt::nlopt_cxx OR TARGET NLopt::nlopt)
     add_executable(aug_tune aug_tune.cpp)
-    target_link_libraries(aug_tune PRIVATE aug::aug aug::cvode CLI11::CLI11
+    target_link_libraries(aug_tune PRIVATE aug_scenario_run CLI11::CLI11
                                            tomlplusplus::tomlplusplus
                                            $<IF:$<TARGET_EXISTS:NLopt::nlopt_cxx>,NLopt::nlopt_cxx,NLopt::nlopt>
                                            Threads::Threads aug_project_options)

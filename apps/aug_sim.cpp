@@ -22,6 +22,7 @@
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
 #include "run_checks.hpp"
+#include "run_scenario.hpp"
 #include "scenario_file.hpp"
 #include "signal_cleanup.hpp"
 
@@ -165,7 +166,8 @@ RunRecord run_one(const sim::Scenario& sc, const std::string& name, const fs::pa
   rec.integrator = sim::name_of(sc.integrator);
   rec.mode = sim::name_of(sc.loop.mode);
   rec.reference_clipped = sc.reference_clipped;
-  const sim::RunOutcome out = sim::run(sc, name, [&](const sim::TraceRow& r) { trace.add(r); });
+  const sim::RunOutcome out =
+      apps::run_scenario(sc, name, [&](const sim::TraceRow& r) { trace.add(r); });
   rec.result = out.result;
   rec.metrics = out.metrics;
   rec.mission = sc.mission.active;

@@ -15,6 +15,7 @@
 
 #include "aug/sim/run.hpp"
 #include "csv_writer.hpp"
+#include "run_scenario.hpp"
 #include "uncertainty.hpp"
 
 namespace aug::apps {
@@ -27,15 +28,14 @@ struct DrawResult {
   sim::Metrics metrics{};
 };
 
-/// Flies draw `d` of `nominal` with controller `name`; `record(const TraceRow&)` sees each row.
+/// Flies draw `d` of `nominal` with controller `name`; `record` sees each trace row.
 /// A drawn scenario that cannot be flown is a "refused" result (its reason), not an exception.
-template <class Record>
-DrawResult run_draw(const sim::Scenario& nominal, const UncertaintySpec& spec, const Draw& d,
-                    const std::string& name, Record&& record) {
+inline DrawResult run_draw(const sim::Scenario& nominal, const UncertaintySpec& spec, const Draw& d,
+                           const std::string& name, const Recorder& record) {
   DrawResult r;
   try {
     const sim::Scenario sc = drawn_scenario(nominal, spec, d);
-    const sim::RunOutcome out = sim::run(sc, name, record);
+    const sim::RunOutcome out = run_scenario(sc, name, record);
     r.status = int(out.result.status);
     r.reason = out.result.reason;
     r.t_end = out.result.t_end;

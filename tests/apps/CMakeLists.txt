@@ -53,12 +53,12 @@ aug_add_cli_test(apps_trim_help EXIT 0 STDOUT "--glide-angle.*--speed"
 # --- aug_sim: the scenario reader (unit tests) and the command line (end to end) ------------------
 if(TARGET aug_sim)
   find_package(tomlplusplus REQUIRED)
-  # ../support/run_scenario.cpp: the simulation compiled once per executable (its header says why).
+  # aug_scenario_run: the simulation compiled once for the apps and these tests
+  # (apps/run_scenario.hpp says why).
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp test_scenario_world.cpp test_mission.cpp
-                     test_autopilot_cycle.cpp
-                     ../support/run_scenario.cpp LIBS tomlplusplus::tomlplusplus aug::cvode)
-  aug_add_catch_test(aug_tests_reliability test_reliability.cpp ../support/run_scenario.cpp
-                     LIBS tomlplusplus::tomlplusplus aug::cvode)
+                     test_autopilot_cycle.cpp LIBS aug_scenario_run tomlplusplus::tomlplusplus)
+  aug_add_catch_test(aug_tests_reliability test_reliability.cpp
+                     LIBS aug_scenario_run tomlplusplus::tomlplusplus)
 
   set(sim $<TARGET_FILE:aug_sim>)
   set(sim_scratch ${CMAKE_CURRENT_BINARY_DIR}/aug_sim_scratch)
@@ -109,7 +109,7 @@ if(TARGET aug_sim)
             --out ${sim_scratch}/usage)
   # aug_mc: determinism over threads and shards, resume, refusals (monte_carlo.py).
   aug_add_catch_test(aug_tests_uncertainty test_uncertainty.cpp
-                     LIBS tomlplusplus::tomlplusplus aug::cvode)
+                     LIBS aug_scenario_run tomlplusplus::tomlplusplus)
   if(TARGET aug_mc)
     foreach(case jobs shards resume refusals sim success)
       aug_add_python_test(apps_mc_${case} ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo.py

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "../../apps/scenario_file.hpp"
-#include "../support/run_scenario.hpp"
 #include "../support/scratch.hpp"
+#include "run_scenario.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -24,7 +24,7 @@ aug::sim::RunOutcome fly(aug::sim::Scenario sc, const std::string& name, double 
   sc.outer_sample_time = T;
   double travel = 0, last = std::nan("");
   const double from = sc.loop.duration - 60;
-  const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+  const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
     if (r.t >= from && std::isfinite(last)) travel += std::abs(r.x[aug::state::r_p1] - last);
     last = r.x[aug::state::r_p1];
   });

@@ -13,9 +13,9 @@
 #include <string>
 
 #include "../../apps/scenario_file.hpp"
-#include "../support/run_scenario.hpp"
 #include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
+#include "run_scenario.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -64,7 +64,7 @@ void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
   auto sc = read_scenario_file(kScenarios / "sawtooth.toml");
   sc.integrator = integrator;
   double z_max = 0, z_min = 1e9;
-  const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+  const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
     if (r.t > 100) {  // after the first dive has left the start depth
       z_max = std::max(z_max, r.x[aug::state::z]);
       z_min = std::min(z_min, r.x[aug::state::z]);
@@ -143,7 +143,7 @@ TEST_CASE("the mission's legs switch on the true depth, at the band's edges", "[
   sc.mission.surface = false;
   double last_leg = 0, z_at_switch[4] = {0, 0, 0, 0};
   int switches = 0;
-  const auto out = aug::test::run_scenario(sc, "stw", [&](const aug::sim::TraceRow& r) {
+  const auto out = aug::apps::run_scenario(sc, "stw", [&](const aug::sim::TraceRow& r) {
     if (r.leg != last_leg && switches < 4) z_at_switch[switches++] = r.x[aug::state::z];
     last_leg = r.leg;
   });
@@ -242,8 +242,8 @@ TEST_CASE("the sheared-current sawtooth: drift over ground, glide through the wa
           "[apps][mission][current]") {
   const auto still = read_scenario_file(kScenarios / "sawtooth.toml");
   const auto shear = read_scenario_file(kScenarios / "sawtooth_shear.toml");
-  const auto a = aug::test::run_scenario(still, "vgstw", [](const aug::sim::TraceRow&) {});
-  const auto b = aug::test::run_scenario(shear, "vgstw", [](const aug::sim::TraceRow&) {});
+  const auto a = aug::apps::run_scenario(still, "vgstw", [](const aug::sim::TraceRow&) {});
+  const auto b = aug::apps::run_scenario(shear, "vgstw", [](const aug::sim::TraceRow&) {});
   REQUIRE(a.mission_complete);
   REQUIRE(b.mission_complete);
   REQUIRE(a.yos.size() == b.yos.size());
@@ -277,7 +277,7 @@ TEST_CASE("guidance on a mission: each leg's depth rate held through a thermocli
   REQUIRE(sc.guided);
   for (const char* name : {"stw", "vgstw"}) {
     double leg = -1, t_leg = 0, worst = 0, command[2] = {0, 0};
-    const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+    const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
       if (r.leg != leg) {
         leg = r.leg;
         t_leg = r.t;
@@ -302,7 +302,7 @@ TEST_CASE("guidance on a mission: each leg's depth rate held through a thermocli
   // Without the guidance the first dive stalls in the denser water below 25 m (+75 g of
   // buoyancy against 47 g of net weight) and never reaches z_dive.
   sc.guided = false;
-  const auto stalled = aug::test::run_scenario(sc, "stw", [](const aug::sim::TraceRow&) {});
+  const auto stalled = aug::apps::run_scenario(sc, "stw", [](const aug::sim::TraceRow&) {});
   CHECK_FALSE(stalled.mission_complete);
   REQUIRE(stalled.yos.size() == 1);
   CHECK(stalled.yos[0].complete == 0);

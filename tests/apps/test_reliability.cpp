@@ -19,9 +19,9 @@
 
 #include "../../apps/csv_writer.hpp"
 #include "../../apps/scenario_file.hpp"
-#include "../support/run_scenario.hpp"
 #include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
+#include "run_scenario.hpp"
 
 namespace {
 
@@ -529,7 +529,7 @@ TEST_CASE("reliability: extreme values of every numeric key: refused naming a ke
       if (sc.loop.duration / sc.loop.sample_time > 20000 || sc.loop.rk4_substeps > 10) continue;
       for (const auto& name : sc.controller_names()) {
         bool finite = true;
-        const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+        const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
           for (const auto& c : aug::sim::Columns<aug::sim::TraceRow>::list)
             finite = finite && std::isfinite(c.get(r));
         });

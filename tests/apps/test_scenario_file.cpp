@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "../support/run_scenario.hpp"
 #include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
+#include "run_scenario.hpp"
 
 namespace {
 // A temporary path of this process, removed with its scratch folder when the process exits.
@@ -54,7 +54,7 @@ aug::sim::RunResult run(aug::sim::Scenario sc, const std::string& name,
   sc.integrator = integrator;
   sc.structure = structure;
   rows.clear();
-  return aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) { rows.push_back(r); })
+  return aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) { rows.push_back(r); })
       .result;
 }
 
@@ -498,7 +498,7 @@ TEST_CASE(
     for (const auto& name : sc.controller_names()) {
       INFO("draw " << draw << " " << files[draw % 3] << " " << name);
       std::vector<aug::sim::TraceRow> rows;
-      const auto out = aug::test::run_scenario(sc, name, [](const aug::sim::TraceRow&) {});
+      const auto out = aug::apps::run_scenario(sc, name, [](const aug::sim::TraceRow&) {});
       INFO("status: " << out.result.reason);
       // Completed: ok, or saturated (the mass command sat at the rail during the transient).
       CHECK((out.result.status == RunStatus::ok || out.result.status == RunStatus::saturated));
@@ -520,7 +520,7 @@ TEST_CASE("sensors and the EKF in the loop: datasheet noise, v1 and v3 not measu
     INFO(name);
     double worst = 0;
     std::vector<double> theta;
-    const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+    const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
       if (r.t >= 10)
         worst = std::max(worst, std::hypot(r.x[aug::state::v1] - r.x_seen[aug::state::v1],
                                            r.x[aug::state::v3] - r.x_seen[aug::state::v3]));
@@ -533,7 +533,7 @@ TEST_CASE("sensors and the EKF in the loop: datasheet noise, v1 and v3 not measu
     // The same seed gives the same run, bit for bit.
     std::size_t k = 0;
     bool same = true;
-    aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+    aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
       same = same && k < theta.size() && r.x_seen[aug::state::theta] == theta[k++];
     });
     CHECK(same);
@@ -546,7 +546,7 @@ TEST_CASE("no shipped scenario flies above the sea surface", "[apps][scenario][s
     for (const auto& name : sc.controller_names()) {
       INFO(file.filename().string() << " " << name);
       double z_min = 1e9;
-      const auto out = aug::test::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
+      const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
         z_min = std::min(z_min, r.x[aug::state::z]);
       });
       CHECK(std::string(out.result.reason).find("surfaced") == std::string::npos);
@@ -556,7 +556,7 @@ TEST_CASE("no shipped scenario flies above the sea surface", "[apps][scenario][s
   // Started at the surface, the climb reaches it: the status says so.
   auto sc = read_scenario_file(kScenarios / "nominal.toml");
   sc.initial_depth = 0;
-  const auto out = aug::test::run_scenario(sc, "stw", [](const aug::sim::TraceRow&) {});
+  const auto out = aug::apps::run_scenario(sc, "stw", [](const aug::sim::TraceRow&) {});
   CHECK(out.result.status == RunStatus::envelope);
   CHECK(std::string(out.result.reason).find("surfaced: z = ") ==
         0 + std::string("envelope: ").size());
@@ -606,7 +606,7 @@ TEST_CASE("closed loop: the 4 Hz autopilot design flies the three scenarios",
       auto s = sc;
       s.integrator = aug::sim::Integrator::rk4;
       s.structure = aug::sim::Structure::cascade;
-      const auto out = aug::test::run_scenario(s, spec.name, [](const aug::sim::TraceRow&) {});
+      const auto out = aug::apps::run_scenario(s, spec.name, [](const aug::sim::TraceRow&) {});
       INFO("reason: " << out.result.reason);
       CHECK(out.result.status == RunStatus::ok);
       CHECK(out.metrics.theta_sse <= 0.05 * kDeg);

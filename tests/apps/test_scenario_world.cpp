@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "../../apps/scenario_file.hpp"
-#include "../support/run_scenario.hpp"
 #include "../support/scratch.hpp"
 #include "aug/sim/run.hpp"
+#include "run_scenario.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -152,7 +152,7 @@ struct Flight {
 Flight fly(const std::string& scenario, const std::string& controller = "stw") {
   Flight f;
   long k = 0;
-  f.out = aug::test::run_scenario(read_scenario_file(kShipped / (scenario + ".toml")), controller,
+  f.out = aug::apps::run_scenario(read_scenario_file(kShipped / (scenario + ".toml")), controller,
                                   [&](const aug::sim::TraceRow& r) {
                                     if (k++ % 100 == 0) f.rows.push_back(r);
                                   });

@@ -65,7 +65,8 @@ SingleLoopParams<S> single_loop_params() {
 #endif
 #if AUG_FW_CASCADE
 // data/scenarios/nominal.toml [cascade.vgstw] with its [actuators] limits.
-CascadeParams<S> cascade_params() {
+// Out of line: its temporaries stay out of aug_fw_start_cascade's frame on the init path.
+__attribute__((noinline)) CascadeParams<S> cascade_params() {
   return designed_cascade<S>(Algorithm::generalized);
 }
 #endif
