@@ -6,6 +6,7 @@
 
 #include "aug/control/buoyancy_controller.hpp"
 #include "aug/control/cascade_controller.hpp"
+#include "aug/control/cascade_params.hpp"
 #include "aug/control/cascade_presets.hpp"
 #include "aug/control/command_filter.hpp"
 #include "aug/control/control_sample.hpp"
