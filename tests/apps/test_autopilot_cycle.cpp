@@ -2,7 +2,8 @@
 // The cascade's outer laws for the autopilot's cycle (docs/autopilot-rate.md), read from a file
 // and flown on the nonlinear plant: the LQI designed for the outer sample time settles the
 // -25 -> +25 deg manoeuvre at 0.25, 1 and 4 s, where the sampled super-twisting loop with the
-// 4 Hz files' gains does not at 1 and 4 s; the outer law's keys are checked and named.
+// 4 Hz files' gains does not at 1 and 4 s; Slocum-like servo drives at a 4 s cycle; the outer
+// law's keys are checked and named.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -100,6 +101,23 @@ TEST_CASE("autopilot cycle: the 4 Hz super-twisting gains do not settle at 1 s",
   const auto out = fly(sc, "stw", 1.0);
   CHECK(out.metrics.theta_sse > 1.0 * kDeg);
   CHECK(out.result.status != aug::sim::RunStatus::ok);  // flagged, not a plain ok
+}
+
+TEST_CASE("autopilot cycle: Slocum-like servo drives at a 4 s cycle", "[apps][autopilot]") {
+  // slocum_autopilot.toml: 2.54 mm/s battery over +-25 mm with a 1 mm deadband, on/off pump.
+  // The LQI designed for the cycle sends its command to the drive as its setpoint and keeps it
+  // within reach: measured 52.98 s, 0.0025 deg, 0.89 mm/min after settling.
+  const aug::sim::Scenario sc = aug::apps::read_scenario_file(
+      fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "slocum_autopilot.toml");
+  const auto lqi = fly(sc, "lqi", 4.0);
+  CHECK(lqi.result.status == aug::sim::RunStatus::ok);
+  CHECK(lqi.metrics.theta_settling_time <= 55.0);
+  CHECK(lqi.metrics.theta_sse <= 0.02 * kDeg);
+  CHECK(lqi.metrics.mass_settled_travel_rate <= 1e-3);  // [m/min]
+  // The sliding outer loop made for 1 ms, sampled every 4 s: 15 deg off, flagged.
+  const auto stw = fly(sc, "stw", 4.0);
+  CHECK(stw.metrics.theta_sse > 5.0 * kDeg);
+  CHECK(stw.result.status != aug::sim::RunStatus::ok);
 }
 
 TEST_CASE("autopilot cycle: outer_law and its tables are checked, naming the key",

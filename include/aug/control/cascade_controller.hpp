@@ -144,7 +144,7 @@ class CascadeController {
       const Scalar u_eq_mean = N == 1 ? in.u_eq : u_eq_sum_ / Scalar(N);
       xi_ += dt_outer * xi_rate(mean, r_c, u_eq_mean, xi_);
     }
-    out.r_p1_ref = filter_state_.r;  // the reference the inner loop tracks at this sample
+    out.r_p1_ref = drive_setpoint(r_c);
     filter_state_ = filter_.step(filter_state_, r_c, dt);
     if (outer_sample)
       u_b = buoyancy_.update(x[state::m_b], ref.buoyancy, dt_outer, d.delta2,
@@ -376,10 +376,17 @@ class CascadeController {
     return l;
   }
 
+  // What a servo drive is asked for: the reference the inner loop tracks at this sample (the
+  // sliding outer loop's design includes the filter) or a sampled outer law's own command,
+  // which its design takes the drive to reach (a Slocum's battery setpoint).
+  Scalar drive_setpoint(Scalar r_c) const noexcept {
+    return p_.outer_law == OuterLaw::super_twisting ? filter_state_.r : r_c;
+  }
+
   // A refused sample: the last commands are held, nothing else changes (the fault is latched).
   ControlSample<Scalar> hold(ControlSample<Scalar>& out) const noexcept {
     out.u = last_u_;
-    out.r_p1_ref = filter_state_.r;
+    out.r_p1_ref = drive_setpoint(last_r_c_);
     out.held = true;
     out.fault = fault();
     return out;

@@ -9,10 +9,11 @@
 //  - the pump is an on/off device at a depth-dependent rate (a table in cm^3/s): it starts when
 //    the ballast setpoint is more than a volume deadband away and runs until it reaches it,
 //    within the tank's range.
-// The servo's setpoints are what the structure asks of the vehicle: the cascade's filtered mass
-// reference r_ref (ControlSample::r_p1_ref) and the ballast reference m_b_d (the guidance's if
-// guided). The drive's motion reaches the plant as the acceleration w1 that takes the mass from
-// its speed to the drive's over one sample (bounded by the drive speed), the pump as u_b.
+// The servo's setpoints are what the structure asks of the vehicle: ControlSample::r_p1_ref (the
+// cascade's filtered mass reference r_ref, or a sampled outer law's command) and the ballast
+// reference m_b_d (the guidance's if guided). The drive's motion reaches the plant as the
+// acceleration w1 that takes the mass from its speed to the drive's over one sample (bounded by the
+// drive speed), the pump as u_b.
 
 #include <algorithm>
 #include <cmath>
@@ -118,7 +119,10 @@ class ServoActuators {
     Input u = Input::Zero();
     // Moving-mass drive: on beyond the deadband, runs until it reaches the setpoint.
     const double r_max = a.r_p1_max;
-    const double r_goal = std::clamp(std::isfinite(r_set) ? r_set : q_, -r_max, r_max);
+    // A goal at the very end is held one sample's travel short of it: the mass takes the drive's
+    // speed change over one sample and would land up to half of that past the drive.
+    const double end = r_max - a.mass_speed * dt;
+    const double r_goal = std::clamp(std::isfinite(r_set) ? r_set : q_, -end, end);
     const double e = r_goal - q_;
     if (mass_dir_ == 0 && std::abs(e) > a.mass_deadband) mass_dir_ = e > 0 ? 1 : -1;
     double q_next = q_;

@@ -4,6 +4,7 @@
 // named controller of a scenario. aug_sim, the tests, the benchmarks and the no-allocation test
 // all fly scenarios through run(). Needs SUNDIALS (target aug::cvode) for the CVODE integrator.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -287,7 +288,10 @@ inline control::DiscreteSlidingParams<double> design_outer_law(
   // cycle; ideal drives follow the cascade's command filter.
   const ActuatorSpec& drive = sc.loop.actuators;
   d.lqi.mass = drive.servo() ? MassModel::held : MassModel::command_filter;
-  if (drive.servo()) d.lqi.drive_reach = d.lqi.T * drive.mass_speed;
+  // The window is kept 1.5 deadbands wide at least: a command within the deadband of the mass
+  // never starts the drive (at T = 0.25 s one cycle's travel is 0.64 mm of a 1 mm deadband).
+  if (drive.servo())
+    d.lqi.drive_reach = std::max(d.lqi.T * drive.mass_speed, 1.5 * drive.mass_deadband);
   d.lqi.filter = p.filter;
   d.lqi.r_p1_max = p.r_p1_max;
   if (!(d.lqi.q_theta > 0)) d.lqi.q_theta = lqi_q_theta(d.lqi.T);
