@@ -4,7 +4,6 @@
 // `aug_mc merge` joins shards into the files one run writes.
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +21,7 @@
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
 #include "mc_runner.hpp"
+#include "parallel_for.hpp"
 #include "scenario_file.hpp"
 #include "signal_cleanup.hpp"
 
@@ -231,66 +231,52 @@ int run(const RunOptions& o) {
 
     // Draws run on `jobs` threads; their rows are written in draw order (a reorder buffer), so
     // the journal is always a prefix of the shard's draws and --resume continues after it.
-    std::atomic<std::size_t> next{done};
-    std::atomic<bool> failed{false};
     std::mutex mu;
     std::map<std::size_t, std::string> ready;
     std::size_t emitted = done;
-    std::exception_ptr error;
     const bool tty = ::isatty(2) == 1;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto work = [&] {
-      for (std::size_t p; !failed && (p = next++) < indices.size();) {
-        try {
-          const apps::Draw d = apps::draw(spec, o.seed, indices[p]);
-          std::string rows;
-          for (const auto& name : names) {
-            apps::DrawResult r =
-                apps::run_draw(nominal, spec, d, name, [](const sim::TraceRow&) {});
-            const bool keep = o.keep_traces == "all" || (o.keep_traces == "failures" && !r.success);
-            if (keep && r.status != apps::kStatusRefused) {
-              // Deterministic: flown again with the trace written (failures are known after).
-              const std::string f = "draw" + std::to_string(d.index) + "_" + name + ".csv";
-              apps::AtomicFile tf(dir / "traces" / f);
-              apps::CsvTraceWriter<sim::TraceRow> trace(
-                  tf.stream(), sim::recording_thin(nominal.loop.sample_time, nominal.thin));
-              apps::run_draw(nominal, spec, d, name,
-                             [&](const sim::TraceRow& row) { trace.add(row); });
-              trace.finish();
-              tf.commit();
-            }
-            rows += apps::runs_row(spec, d, name, r);
+    std::exception_ptr error;
+    try {
+      apps::parallel_for(done, indices.size(), unsigned(std::max(1, o.jobs)), [&](std::size_t p) {
+        const apps::Draw d = apps::draw(spec, o.seed, indices[p]);
+        std::string rows;
+        for (const auto& name : names) {
+          apps::DrawResult r = apps::run_draw(nominal, spec, d, name, [](const sim::TraceRow&) {});
+          const bool keep = o.keep_traces == "all" || (o.keep_traces == "failures" && !r.success);
+          if (keep && r.status != apps::kStatusRefused) {
+            // Deterministic: flown again with the trace written (failures are known after).
+            const std::string f = "draw" + std::to_string(d.index) + "_" + name + ".csv";
+            apps::AtomicFile tf(dir / "traces" / f);
+            apps::CsvTraceWriter<sim::TraceRow> trace(
+                tf.stream(), sim::recording_thin(nominal.loop.sample_time, nominal.thin));
+            apps::run_draw(nominal, spec, d, name,
+                           [&](const sim::TraceRow& row) { trace.add(row); });
+            trace.finish();
+            tf.commit();
           }
-          std::lock_guard<std::mutex> lock(mu);
-          ready.emplace(p, std::move(rows));
-          for (auto it = ready.find(emitted); it != ready.end(); it = ready.find(emitted)) {
-            if (std::fwrite(it->second.data(), 1, it->second.size(), out) != it->second.size() ||
-                std::fflush(out) != 0)
-              throw std::runtime_error("failed writing " + journal.string());
-            ready.erase(it);
-            ++emitted;
-          }
-          if (tty) {
-            const double s =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            const double rate = double(emitted - done) / std::max(s, 1e-9);
-            std::fprintf(stderr, "\raug_mc: %zu/%zu draws, %.1f draws/s, ETA %.0f s   ", emitted,
-                         indices.size(), rate, double(indices.size() - emitted) / rate);
-          }
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mu);
-          if (!error) error = std::current_exception();
-          failed = true;
+          rows += apps::runs_row(spec, d, name, r);
         }
-      }
-    };
-    const unsigned n = unsigned(std::max(1, o.jobs));
-    std::vector<std::thread> threads;
-    for (unsigned k = 1; k < n; ++k)
-      threads.emplace_back(work);
-    work();
-    for (auto& t : threads)
-      t.join();
+        std::lock_guard<std::mutex> lock(mu);
+        ready.emplace(p, std::move(rows));
+        for (auto it = ready.find(emitted); it != ready.end(); it = ready.find(emitted)) {
+          if (std::fwrite(it->second.data(), 1, it->second.size(), out) != it->second.size() ||
+              std::fflush(out) != 0)
+            throw std::runtime_error("failed writing " + journal.string());
+          ready.erase(it);
+          ++emitted;
+        }
+        if (tty) {
+          const double s =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const double rate = double(emitted - done) / std::max(s, 1e-9);
+          std::fprintf(stderr, "\raug_mc: %zu/%zu draws, %.1f draws/s, ETA %.0f s   ", emitted,
+                       indices.size(), rate, double(indices.size() - emitted) / rate);
+        }
+      });
+    } catch (...) {
+      error = std::current_exception();  // the journal is closed first
+    }
     if (tty) std::fprintf(stderr, "\n");
     const bool closed = std::fclose(out) == 0;
     if (error) std::rethrow_exception(error);

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -21,6 +20,7 @@
 #include "aug_sim_cli.hpp"
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
+#include "parallel_for.hpp"
 #include "run_checks.hpp"
 #include "run_scenario.hpp"
 #include "scenario_file.hpp"
@@ -192,30 +192,11 @@ std::vector<RunRecord> run_all(const std::vector<sim::Scenario>& scenarios, cons
     for (const auto& name : sc.controller_names())
       pairs.push_back({&sc, name});
   std::vector<RunRecord> runs(pairs.size());
-  std::vector<std::exception_ptr> errors(pairs.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  const auto work = [&] {
-    for (std::size_t i; !failed && (i = next++) < pairs.size();) {
-      try {
-        runs[i] = run_one(
-            *pairs[i].sc, pairs[i].name, out_dir,
-            sim::recording_thin(pairs[i].sc->loop.sample_time, thin.value_or(pairs[i].sc->thin)));
-      } catch (...) {
-        errors[i] = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  const unsigned n = std::max(1u, std::min<unsigned>(jobs, unsigned(pairs.size())));
-  std::vector<std::thread> threads;
-  for (unsigned k = 1; k < n; ++k)
-    threads.emplace_back(work);
-  work();
-  for (auto& t : threads)
-    t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  apps::parallel_for(0, pairs.size(), jobs, [&](std::size_t i) {
+    runs[i] = run_one(
+        *pairs[i].sc, pairs[i].name, out_dir,
+        sim::recording_thin(pairs[i].sc->loop.sample_time, thin.value_or(pairs[i].sc->thin)));
+  });
   return runs;
 }
 

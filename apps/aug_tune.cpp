@@ -4,7 +4,6 @@
 // [uncertainty] and/or scenario files; evaluated on held-out draws. docs/monte_carlo.md "aug_tune".
 #include <nlopt.hpp>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +20,7 @@
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
 #include "mc_runner.hpp"
+#include "parallel_for.hpp"
 #include "scenario_file.hpp"
 #include "signal_cleanup.hpp"
 
@@ -208,23 +208,14 @@ struct Evaluation {
 Evaluation evaluate(const TuneSpec& t, const std::vector<double>& g, const std::vector<Case>& cases,
                     unsigned jobs) {
   std::vector<apps::DrawResult> results(cases.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i; (i = next++) < cases.size();) {
-      sim::Scenario sc = *cases[i].scenario;
-      control::CascadeParams<double>& p = cascade_of(sc, t.controller);
-      for (std::size_t k = 0; k < t.gains.size(); ++k)
-        *gain_of(p, t.gains[k].key) = g[k];
-      results[i] = apps::run_draw(sc, *cases[i].spec, cases[i].draw, t.controller,
-                                  [](const sim::TraceRow&) {});
-    }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned k = 1; k < std::min<unsigned>(jobs, unsigned(cases.size())); ++k)
-    threads.emplace_back(work);
-  work();
-  for (auto& th : threads)
-    th.join();
+  apps::parallel_for(0, cases.size(), jobs, [&](std::size_t i) {
+    sim::Scenario sc = *cases[i].scenario;
+    control::CascadeParams<double>& p = cascade_of(sc, t.controller);
+    for (std::size_t k = 0; k < t.gains.size(); ++k)
+      *gain_of(p, t.gains[k].key) = g[k];
+    results[i] = apps::run_draw(sc, *cases[i].spec, cases[i].draw, t.controller,
+                                [](const sim::TraceRow&) {});
+  });
   Evaluation e;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const apps::DrawResult& r = results[i];
