@@ -292,9 +292,11 @@ int main(int argc, char** argv) {
           r.metrics.distance_ground, r.metrics.energy_per_km / 1000, r.metrics.leg_xi_error_max);
   std::printf("traces and metrics.csv written to %s\n", opt.out_dir.c_str());
   const bool all_ok = std::all_of(runs.begin(), runs.end(), [](const RunRecord& r) {
-    // A saturated or stalled run completed: its status warns, the exit code does not fail it.
+    // A saturated, stalled or off-target run completed: its status warns, the exit code does
+    // not fail it.
     return r.result.status == sim::RunStatus::ok || r.result.status == sim::RunStatus::saturated ||
-           r.result.status == sim::RunStatus::stalled;
+           r.result.status == sim::RunStatus::stalled ||
+           r.result.status == sim::RunStatus::off_target;
   });
   return all_ok ? 0 : kExitRunFailed;
 }

@@ -93,10 +93,10 @@ struct UncertainVariable {
 
 /// Which runs count as successes ([success]).
 struct SuccessCriterion {
-  bool ok = true, saturated = false, stalled = false;                   ///< the statuses accepted
-  double theta_sse_max = std::numeric_limits<double>::infinity();       ///< [rad]
-  double theta_settling_max = std::numeric_limits<double>::infinity();  ///< [s]
-  double m_em_settling_max = std::numeric_limits<double>::infinity();   ///< [s]
+  bool ok = true, saturated = false, stalled = false, off_target = false;  ///< statuses accepted
+  double theta_sse_max = std::numeric_limits<double>::infinity();          ///< [rad]
+  double theta_settling_max = std::numeric_limits<double>::infinity();     ///< [s]
+  double m_em_settling_max = std::numeric_limits<double>::infinity();      ///< [s]
 };
 
 /// The [uncertainty] and [success] sections of a scenario file.
@@ -109,11 +109,11 @@ struct UncertaintySpec {
 /// The statuses of a draw's run: the closed loop's, and "refused" (the drawn scenario cannot be
 /// flown: an invalid plant, a trim out of reach).
 inline const char* status_name(int s) {
-  static const char* const names[] = {"ok",        "envelope", "solver",
-                                      "saturated", "stalled",  "refused"};
+  static const char* const names[] = {"ok",      "envelope",   "solver", "saturated",
+                                      "stalled", "off_target", "refused"};
   return names[s];
 }
-constexpr int kStatusRefused = 5;
+constexpr int kStatusRefused = 6;
 
 namespace detail {
 
@@ -244,6 +244,7 @@ inline UncertaintySpec read_uncertainty(const std::filesystem::path& path) {
   auto s = top.section("success");
   spec.success.saturated = s.flag("accept_saturated", false);
   spec.success.stalled = s.flag("accept_stalled", false);
+  spec.success.off_target = s.flag("accept_off_target", false);
   spec.success.theta_sse_max =
       s.positive("theta_sse_max_deg", spec.success.theta_sse_max / kDeg) * kDeg;
   spec.success.theta_settling_max =
@@ -328,7 +329,8 @@ inline sim::Scenario drawn_scenario(const sim::Scenario& nominal, const Uncertai
 inline bool succeeded(const SuccessCriterion& c, int status, const sim::Metrics& m) {
   const bool status_ok = (status == int(sim::RunStatus::ok) && c.ok) ||
                          (status == int(sim::RunStatus::saturated) && c.saturated) ||
-                         (status == int(sim::RunStatus::stalled) && c.stalled);
+                         (status == int(sim::RunStatus::stalled) && c.stalled) ||
+                         (status == int(sim::RunStatus::off_target) && c.off_target);
   const auto within = [](double v, double max) { return std::isinf(max) || v <= max; };
   return status_ok && within(m.theta_sse, c.theta_sse_max) &&
          within(m.theta_settling_time, c.theta_settling_max) &&

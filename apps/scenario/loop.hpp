@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The top-level keys (thin, duration, sample times, mode, integrator, rk4_substeps), [cvode], and
-// the checks of the whole loop once every section is read.
+// The top-level keys (thin, pitch_tolerance_deg, duration, sample times, mode, integrator,
+// rk4_substeps), [cvode], and the checks of the whole loop once every section is read.
 
 #include <limits>
 
@@ -17,6 +17,11 @@ inline constexpr long kMaxRk4Substeps = 1000;
 inline void read_loop(Section& top, sim::Scenario& sc) {
   sc.description = top.text("description", "");
   if (top.has("thin")) sc.thin = static_cast<int>(top.whole("thin", 1, 1, 1000000));
+  if (top.has("pitch_tolerance_deg")) {
+    const double tol = top.positive("pitch_tolerance_deg", 0.1);
+    if (!(tol < 90)) top.fail("pitch_tolerance_deg", "must lie in (0, 90) [deg]");
+    sc.pitch_tolerance = tol * kDeg;
+  }
   auto& loop = sc.loop;
   top.read_all(kLoopKeys, sc);
   // The cascade's outer (pitch, buoyancy) sample time: a whole multiple of sample_time; absent:

@@ -117,15 +117,17 @@ if(CASE STREQUAL "outputs")
   expect_files(${WORK}/paper2 ${traces} metrics.csv)
   expect_same_folders(${WORK}/paper1 ${WORK}/paper2)
 
-  # The default structure (cascade) flies: exit 0, status ok. Shortened to keep the files small;
-  # recorded at the default 10 Hz: the header, t = 0, 0.1, ..., 3 s (31 rows).
+  # The default structure (cascade) flies: exit 0. Shortened to keep the files small (so the
+  # pitch has not settled yet: off target, a warning); recorded at the default 10 Hz: the header,
+  # t = 0, 0.1, ..., 3 s (31 rows).
   run_sim(0 out err --scenario nominal --duration 3 --out ${WORK}/cascade1)
   expect_files(${WORK}/cascade1 ${traces} metrics.csv)
   foreach(t ${traces})
     expect_trace(${WORK}/cascade1/${t} 32)
   endforeach()
-  expect_metrics(${WORK}/cascade1/metrics.csv "^nominal,cascade,stw,rk4,sampled,ok,given,3,nan,"
-                 "^nominal,cascade,vgstw,rk4,sampled,ok,given,3,nan,")
+  set(off "off target: the pitch never settled within 2 % of its step [^,]*")
+  expect_metrics(${WORK}/cascade1/metrics.csv "^nominal,cascade,stw,rk4,sampled,${off},given,3,nan,"
+                 "^nominal,cascade,vgstw,rk4,sampled,${off},given,3,nan,")
   run_sim(0 out err --scenario nominal --duration 3 --out ${WORK}/cascade2)
   expect_same_folders(${WORK}/cascade1 ${WORK}/cascade2)
 

@@ -120,6 +120,28 @@ TEST_CASE("autopilot cycle: Slocum-like servo drives at a 4 s cycle", "[apps][au
   CHECK(stw.result.status != aug::sim::RunStatus::ok);
 }
 
+TEST_CASE("autopilot cycle: a run that ends off its target pitch is not a plain ok",
+          "[apps][autopilot]") {
+  // The pilot law with a Slocum's gains ends ~0.65 deg off on Graver's hull at T = 1 s.
+  aug::sim::Scenario sc = aug::apps::read_scenario_file(kFile);
+  const auto off = fly(sc, "pilot", 1.0);
+  CHECK(off.metrics.theta_sse > 0.1 * kDeg);
+  CHECK(off.result.status == aug::sim::RunStatus::off_target);
+  CHECK_THAT(std::string(off.result.reason), Catch::Contains("pitch_tolerance_deg = 0.1"));
+  sc.pitch_tolerance = 2 * kDeg;  // a looser spec: the same run is within it
+  CHECK(fly(sc, "pilot", 1.0).result.status == aug::sim::RunStatus::ok);
+  sc.loop.duration = 5;  // cut before the 2 % band is reached: never settled
+  const auto cut = fly(sc, "lqi", 1.0);
+  CHECK(cut.result.status == aug::sim::RunStatus::off_target);
+  CHECK_THAT(std::string(cut.result.reason), Catch::Contains("never settled"));
+  // The key is read and checked.
+  CHECK(error_with("duration = 120.0", "duration = 120.0\npitch_tolerance_deg = 0.5").empty());
+  CHECK_THAT(error_with("duration = 120.0", "duration = 120.0\npitch_tolerance_deg = 0"),
+             Catch::Contains("pitch_tolerance_deg"));
+  CHECK_THAT(error_with("duration = 120.0", "duration = 120.0\npitch_tolerance_deg = 90"),
+             Catch::Contains("pitch_tolerance_deg"));
+}
+
 TEST_CASE("autopilot cycle: outer_law and its tables are checked, naming the key",
           "[apps][autopilot]") {
   CHECK(error_with("", "").empty());

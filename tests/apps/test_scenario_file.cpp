@@ -47,6 +47,11 @@ std::vector<fs::path> shipped_scenarios() {
   return files;
 }
 
+// Completed: ok, or off target (a run cut short before its pitch settles ends off target).
+bool completed(RunStatus s) {
+  return s == RunStatus::ok || s == RunStatus::off_target;
+}
+
 // What aug_sim does for one (scenario, controller) pair: sim::run, the rows kept.
 aug::sim::RunResult run(aug::sim::Scenario sc, const std::string& name,
                         aug::sim::Integrator integrator, aug::sim::Structure structure,
@@ -101,7 +106,7 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
         std::vector<aug::sim::TraceRow> rows;
         const auto res = run(sc, spec.name, integ, aug::sim::Structure::cascade, rows);
         INFO("reason: " << res.reason);
-        CHECK(res.status == RunStatus::ok);
+        CHECK(completed(res.status));
         CHECK(res.samples == expected);
         CHECK(rows.back().t == Approx(0.2).margin(1e-12));
         // It flew: the pitch started moving towards the climb reference (a held glide holds).
@@ -122,7 +127,7 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
         CHECK(res.samples == long(rows.size()));
         CHECK(rows.back().t == res.t_end);
         CHECK(res.t_end > 0.1);
-        if (res.status == RunStatus::ok) CHECK(res.samples == expected);
+        if (completed(res.status)) CHECK(res.samples == expected);
       }
     }
   }
@@ -321,7 +326,7 @@ std::string number(double v) {
 std::vector<aug::sim::TraceRow> fly_paper(const aug::sim::Scenario& sc) {
   std::vector<aug::sim::TraceRow> rows;
   const auto res = run(sc, "stw", aug::sim::Integrator::rk4, aug::sim::Structure::paper, rows);
-  REQUIRE(res.status == RunStatus::ok);
+  REQUIRE(completed(res.status));
   return rows;
 }
 }  // namespace

@@ -118,6 +118,11 @@ TEST_CASE("the success criterion and the Wilson interval") {
   CHECK_FALSE(apps::succeeded(c, int(sim::RunStatus::saturated), m));
   c.saturated = true;
   CHECK(apps::succeeded(c, int(sim::RunStatus::saturated), m));
+  CHECK_FALSE(apps::succeeded(c, int(sim::RunStatus::off_target), m));
+  c.off_target = true;
+  CHECK(apps::succeeded(c, int(sim::RunStatus::off_target), m));
+  CHECK(std::string(apps::status_name(int(sim::RunStatus::off_target))) == "off_target");
+  CHECK(std::string(apps::status_name(apps::kStatusRefused)) == "refused");
   c.theta_sse_max = 1e-4;
   CHECK_FALSE(apps::succeeded(c, int(sim::RunStatus::ok), m));
   double lo, hi;

@@ -188,6 +188,23 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
                   sc.stall_speed_fraction * sc.reference.speed, 100 * sc.stall_speed_fraction,
                   sc.stall_time, out.metrics.stalled_time, out.metrics.speed_min);
   }
+  if constexpr (!mission) {
+    // Out of spec never ends with a plain ok (a mission's legs have their own metrics).
+    const double e = out.metrics.theta_sse, deg = 180 / 3.14159265358979323846;
+    if (out.result.status == RunStatus::ok && !std::isfinite(out.metrics.theta_settling_time)) {
+      out.result.status = RunStatus::off_target;
+      std::snprintf(out.result.reason, sizeof out.result.reason,
+                    "off target: the pitch never settled within 2 %% of its step (mean error over "
+                    "the last 10 s %.3g deg)",
+                    e * deg);
+    } else if (out.result.status == RunStatus::ok && !(e <= sc.pitch_tolerance)) {
+      out.result.status = RunStatus::off_target;
+      std::snprintf(out.result.reason, sizeof out.result.reason,
+                    "off target: mean |theta - theta_target| over the last 10 s is %.3g deg, "
+                    "beyond pitch_tolerance_deg = %.3g",
+                    e * deg, sc.pitch_tolerance * deg);
+    }
+  }
   return out;
 }
 

@@ -103,6 +103,9 @@ struct Scenario {
   Estimator estimator = Estimator::none;
   CvodeOptions cvode{};
   Structure structure = Structure::cascade;
+  /// A completed single manoeuvre whose mean |theta - theta_target| over the last 10 s exceeds
+  /// this, or that never settled, ends off_target [rad] (pitch_tolerance_deg; 0.1 deg).
+  double pitch_tolerance = 0.1 * 3.14159265358979323846 / 180;
   /// [stall]: a completed run is flagged stalled (V_ref: the reference trim's speed).
   double stall_speed_fraction = 0.5;
   double stall_time = 30.0;  ///< [s]
