@@ -266,16 +266,24 @@ TEST_CASE("scenario files: a reference beyond the rail is refused with the reach
   CHECK_FALSE(read_scenario_file(kScenarios / "nominal.toml").reference_clipped);
 }
 
-TEST_CASE("closed loop: an actuator held at its limit is flagged saturated",
+TEST_CASE("closed loop: an actuator held at its limit is saturated only when the pitch misses",
           "[apps][scenario][authority]") {
-  // A +-40 deg reversal keeps the mass command at the rail for longer than saturation_time:
-  // flagged, with the time, before the run ends; never in the shipped manoeuvre.
+  // A +-40 deg reversal keeps the mass command at the rail for longer than saturation_time
+  // (from t = 7.3 s; never in the shipped manoeuvre); the pitch settles at 13.1 s.
   auto sc = read_scenario_file(nominal_with_reference(-40, ""));
   sc.initial.glide_angle = 40 * kDeg;
   sc.loop.duration = 30;
   std::vector<aug::sim::TraceRow> rows;
+  // Over 30 s the pitch arrives (0.005 deg): time at the rail is no fault, the metric keeps it.
+  const auto arrived = aug::apps::run_scenario(sc, "stw", [](const aug::sim::TraceRow&) {});
+  CHECK(arrived.result.status == RunStatus::ok);
+  CHECK(arrived.metrics.saturated_time == Approx(7.3).margin(0.1));
+  // Cut at 10 s, before the pitch settles: out of authority, with the time and the miss.
+  sc.loop.duration = 10;
   const auto res = run(sc, "stw", aug::sim::Integrator::rk4, aug::sim::Structure::cascade, rows);
   CHECK(res.status == RunStatus::saturated);
+  CHECK_THAT(std::string(res.reason), Catch::Contains("flagged at t=7.") &&
+                                          Catch::Contains("off target: the pitch never settled"));
   const auto first = std::find_if(rows.begin(), rows.end(),
                                   [](const aug::sim::TraceRow& r) { return r.saturated == 1; });
   REQUIRE(first != rows.end());

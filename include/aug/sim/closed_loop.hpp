@@ -66,7 +66,8 @@ struct LoopOptions {
 };
 
 /// ok: completed; envelope: left the model's valid region; solver: the integrator failed;
-/// saturated: completed, but an actuator sat at its limit too long (out of authority);
+/// saturated: completed, but an actuator sat at its limit too long and (a single manoeuvre) the
+/// pitch is off target: out of authority (sim::run);
 /// stalled: completed, but the speed through the water fell below the stall speed too long;
 /// off_target: completed, but the pitch never settled on its target or ended farther from it
 /// than the scenario's tolerance (sim::run; a single manoeuvre, not a mission).

@@ -173,37 +173,43 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
     out.yos = yos->yos();
     yos->apply_to(out.metrics);  // the whole mission's, not the last leg's
   }
-  if (out.result.status == RunStatus::ok && std::isfinite(out.metrics.saturated_time)) {
+  // The verdict of a completed run. A single manoeuvre is judged on its tracking: off its target
+  // pitch (never settled within 2 %, or beyond pitch_tolerance over the last 10 s) it is
+  // `saturated` when an actuator also sat at its limit too long (out of authority), else
+  // `off_target`; at a limit while the pitch still arrives is no fault (saturated_time keeps it).
+  // A mission, whose legs have their own metrics, keeps the time-at-limit rule.
+  const bool completed = out.result.status == RunStatus::ok;
+  char off[160] = {};
+  if constexpr (!mission) {
+    const double e = out.metrics.theta_sse, deg = 180 / 3.14159265358979323846;
+    if (!std::isfinite(out.metrics.theta_settling_time))
+      std::snprintf(off, sizeof off,
+                    "the pitch never settled within 2 %% of its step (mean error over the last "
+                    "10 s %.3g deg)",
+                    e * deg);
+    else if (!(e <= sc.pitch_tolerance))
+      std::snprintf(off, sizeof off,
+                    "mean |theta - theta_target| over the last 10 s is %.3g deg, beyond "
+                    "pitch_tolerance_deg = %.3g",
+                    e * deg, sc.pitch_tolerance * deg);
+  }
+  const bool missed = off[0] != '\0';
+  if (completed && std::isfinite(out.metrics.saturated_time) && (mission || missed)) {
     out.result.status = RunStatus::saturated;
     std::snprintf(out.result.reason, sizeof out.result.reason,
                   "saturated: an actuator at its limit for longer than the allowed time, flagged "
-                  "at t=%.6g s",
-                  out.metrics.saturated_time);
-  }
-  if (out.result.status == RunStatus::ok && std::isfinite(out.metrics.stalled_time)) {
+                  "at t=%.6g s%s%s",
+                  out.metrics.saturated_time, missed ? "; off target: " : "", off);
+  } else if (completed && std::isfinite(out.metrics.stalled_time)) {
     out.result.status = RunStatus::stalled;
     std::snprintf(out.result.reason, sizeof out.result.reason,
                   "stalled: the speed through the water below %.3g m/s (%.0f %% of the reference "
                   "trim's) for longer than %.3g s, flagged at t=%.6g s (minimum %.3g m/s)",
                   sc.stall_speed_fraction * sc.reference.speed, 100 * sc.stall_speed_fraction,
                   sc.stall_time, out.metrics.stalled_time, out.metrics.speed_min);
-  }
-  if constexpr (!mission) {
-    // Out of spec never ends with a plain ok (a mission's legs have their own metrics).
-    const double e = out.metrics.theta_sse, deg = 180 / 3.14159265358979323846;
-    if (out.result.status == RunStatus::ok && !std::isfinite(out.metrics.theta_settling_time)) {
-      out.result.status = RunStatus::off_target;
-      std::snprintf(out.result.reason, sizeof out.result.reason,
-                    "off target: the pitch never settled within 2 %% of its step (mean error over "
-                    "the last 10 s %.3g deg)",
-                    e * deg);
-    } else if (out.result.status == RunStatus::ok && !(e <= sc.pitch_tolerance)) {
-      out.result.status = RunStatus::off_target;
-      std::snprintf(out.result.reason, sizeof out.result.reason,
-                    "off target: mean |theta - theta_target| over the last 10 s is %.3g deg, "
-                    "beyond pitch_tolerance_deg = %.3g",
-                    e * deg, sc.pitch_tolerance * deg);
-    }
+  } else if (completed && missed) {
+    out.result.status = RunStatus::off_target;
+    std::snprintf(out.result.reason, sizeof out.result.reason, "off target: %s", off);
   }
   return out;
 }
