@@ -118,6 +118,7 @@ inline void read_outer_law(Section& s, sim::CascadeSpec& c) {
     if (!(d.q_omega >= 0)) lqi.fail("q_omega", "must be >= 0 [s^2/rad^2]");
     d.q_integral = lqi.positive("q_integral", d.q_integral);
     d.r = lqi.positive("r", d.r);
+    c.holding = lqi.flag("holding", c.holding);
     d.integral_dead_zone = lqi.number("integral_dead_zone_deg", 0) * kDeg;
     if (!(d.integral_dead_zone >= 0 && d.integral_dead_zone < 10 * kDeg))
       lqi.fail("integral_dead_zone_deg", "must lie in [0, 10) [deg]");
@@ -173,7 +174,19 @@ inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
     p.outer.stw.k1 = p.outer.stw.k2 = 1;
   }
   p.inner = read_algorithm(s.section("inner"), kind, disc, &p.inner_bounds);
-  p.buoyancy.algorithm = read_algorithm(s.section("buoyancy"), kind, disc, &p.buoyancy_bounds);
+  // The buoyancy loop: the sliding loop, or the pump driven to the set volume (no gains).
+  Section buoyancy = s.section("buoyancy");
+  p.buoyancy.law = buoyancy.choice("law", control::BuoyancyLaw::super_twisting);
+  if (p.buoyancy.law == control::BuoyancyLaw::volume) {
+    if (buoyancy.has("hysteresis")) {
+      c.pump_hysteresis = buoyancy.number("hysteresis", 0);
+      if (!(c.pump_hysteresis >= 0 && std::isfinite(c.pump_hysteresis)))
+        buoyancy.fail("hysteresis", "must be >= 0 [kg]");
+    }
+    buoyancy.done();
+  } else {
+    p.buoyancy.algorithm = read_algorithm(buoyancy, kind, disc, &p.buoyancy_bounds);
+  }
   p.buoyancy.u_b_max = a.servo ? std::numeric_limits<double>::infinity() : a.u_b_max;
   p.buoyancy.m_b_min = a.m_b_min;
   p.buoyancy.m_b_max = a.m_b_max;

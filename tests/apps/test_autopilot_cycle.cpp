@@ -162,3 +162,31 @@ TEST_CASE("autopilot cycle: outer_law and its tables are checked, naming the key
   sc.loop.mode = aug::sim::Mode::continuous;
   CHECK_THROWS_WITH(fly(sc, "lqi", 1.0), Catch::Contains("sampled law"));
 }
+
+TEST_CASE("autopilot cycle: the buoyancy law and the holding key are checked, naming the key",
+          "[apps][autopilot]") {
+  const std::string gains =
+      "[cascade.lqi.buoyancy]\ndiscretisation = \"implicit\"\nk1 = 0.85\nk2 = 0.35";
+  CHECK(error_with(gains, "[cascade.lqi.buoyancy]\nlaw = \"volume\"").empty());
+  CHECK(error_with(gains, "[cascade.lqi.buoyancy]\nlaw = \"volume\"\nhysteresis = 0.004").empty());
+  // The volume law has no gains: they are unknown keys, not ignored.
+  CHECK_THAT(error_with(gains, "[cascade.lqi.buoyancy]\nlaw = \"volume\"\nk1 = 0.85"),
+             Catch::Contains("cascade.lqi.buoyancy.k1") && Catch::Contains("unknown key"));
+  CHECK_THAT(error_with(gains, "[cascade.lqi.buoyancy]\nlaw = \"volume\"\nhysteresis = -1"),
+             Catch::Contains("cascade.lqi.buoyancy.hysteresis"));
+  CHECK_THAT(error_with(gains, "[cascade.lqi.buoyancy]\nlaw = \"pump\""),
+             Catch::Contains("cascade.lqi.buoyancy.law") && Catch::Contains("volume"));
+  CHECK(error_with("r = 1e2", "r = 1e2\nholding = false").empty());
+  CHECK_THAT(error_with("r = 1e2", "r = 1e2\nholding = 3"),
+             Catch::Contains("cascade.lqi.lqi.holding"));
+}
+
+TEST_CASE("autopilot cycle: a k_xi past the cascade's minimum-phase edge is refused at the start",
+          "[apps][autopilot]") {
+  aug::sim::Scenario sc = aug::apps::read_scenario_file(kFile);
+  for (auto& c : sc.cascades)
+    if (c.name == "stw") c.params.k_xi = 40;  // the edge is ~35.4 on the dive, ~36.4 on the climb
+  CHECK_THROWS_WITH(fly(sc, "stw", 0.001), Catch::Contains("cascade.stw.k_xi") &&
+                                               Catch::Contains("right half-plane") &&
+                                               Catch::Contains("limit 35."));
+}

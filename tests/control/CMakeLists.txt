@@ -18,7 +18,7 @@ add_dependencies(aug_tests_control aug_tests_control_no_alloc)
 # sampled pitch model, the LQI, discrete sliding-mode and pilot pitch laws.
 aug_add_catch_test(aug_tests_control_autopilot test_zero_order_hold.cpp test_discrete_riccati.cpp
                    test_lqi_pitch.cpp test_pilot_pitch.cpp test_lqi_nonlinear.cpp
-                   test_discrete_sliding_pitch.cpp)
+                   test_discrete_sliding_pitch.cpp test_holding_law.cpp)
 add_dependencies(aug_tests_control aug_tests_control_autopilot)
 
 # The vertical-speed guidance (outer loop on the ballast reference), float and double.

@@ -10,6 +10,7 @@
 
 #include "aug/control/cascade_controller.hpp"
 #include "aug/control/cascade_presets.hpp"
+#include "aug/control/cascade_zeros.hpp"
 #include "aug/control/paper_gains.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/trim.hpp"
@@ -166,4 +167,56 @@ TEST_CASE("k_xi is validated", "[control][glider][cascade]") {
   CascadeParams<float> p = designed_cascade<float>(Algorithm::stw);
   CHECK(p.k_xi == 5.0f);
   CHECK(CascadeController<float>::create(p));
+}
+
+TEST_CASE("the cascade's zeros: v -> s1_bar minimum phase below the k_xi edge",
+          "[control][glider][cascade]") {
+  CascadeParams<double> p;
+  p.c1 = 0.8;
+  p.c_r = 10;
+  p.filter.omega_f = 4;
+  p.k_xi = 5;
+  const auto climb = compute_trim(p.nominal, 25 * 3.14159265358979323846 / 180, 0.3).value();
+  const CascadeZeros z = cascade_zeros(p, climb);
+  CHECK(z.high_frequency_gain == Approx(1).epsilon(1e-6));
+  // At k_xi = 5: -6.84, -2.12 +- 1.78j, -1.21, -0.34, the speed mode -0.025 and the inner
+  // loop's -c_r, all in the left half-plane.
+  const std::complex<double> expected[] = {{-6.839, 0}, {-2.119, 1.782}, {-2.119, -1.782},
+                                           {-1.211, 0}, {-0.338, 0},     {-0.025, 0},
+                                           {-10.0, 0}};
+  for (const auto& e : expected) {
+    double nearest = 1e9;
+    for (int i = 0; i < z.zeros.size(); ++i)
+      nearest = std::min(nearest, std::abs(z.zeros[i] - e));
+    CAPTURE(e.real(), e.imag());
+    CHECK(nearest < 2e-3);
+  }
+  CHECK(z.max_real < 0);
+  CHECK(check_minimum_phase(p, climb).ok());
+  // The edge: a zero pair crosses at k_xi ~ 36 1/s on the climb, a little lower on the dive, and
+  // it moves with the command filter's bandwidth.
+  const double edge = cascade_k_xi_edge(p, climb);
+  CHECK(edge == Approx(36.4).epsilon(0.01));
+  const auto dive = compute_trim(p.nominal, -25 * 3.14159265358979323846 / 180, 0.3).value();
+  CHECK(cascade_k_xi_edge(p, dive) < edge);
+  p.k_xi = 0.99 * edge;
+  CHECK(cascade_zeros(p, climb).max_real < 0);
+  p.k_xi = 1.01 * edge;
+  const CascadeZeros past = cascade_zeros(p, climb);
+  CHECK(past.max_real > 0);
+  int right = 0;
+  for (int i = 0; i < past.zeros.size(); ++i)
+    right += past.zeros[i].real() > 0;
+  CHECK(right == 2);  // a complex pair
+  const Status refused = check_minimum_phase(p, climb);
+  REQUIRE_FALSE(refused.ok());
+  CHECK(std::string(refused.error().field) == "k_xi");
+  CHECK(refused.error().limit == Approx(edge).epsilon(1e-3));
+  p.k_xi = 5;
+  p.filter.omega_f = 4 * 0.7;
+  const double slower = cascade_k_xi_edge(p, climb);
+  p.filter.omega_f = 4 * 1.3;
+  const double faster = cascade_k_xi_edge(p, climb);
+  CHECK(slower < edge);
+  CHECK(faster > edge);
 }

@@ -51,7 +51,7 @@ extern "C" {
 /* Storage sizes of the opaque controller objects [bytes]. The library checks at compile time
  * that the C++ objects fit (a static_assert names the size to raise). */
 #define AUG_C_SINGLE_LOOP_SIZE 1024
-#define AUG_C_CASCADE_SIZE 1536
+#define AUG_C_CASCADE_SIZE 2048
 
 /* Why a parameter was refused. Strings are static; never free them. */
 typedef struct {

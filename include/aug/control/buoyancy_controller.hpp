@@ -1,18 +1,29 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The paper's net-buoyancy channel (Eqs. 36, 40): s2 = m_b - m_b_d (= m_em - m_em_d),
-// u_b = m_b_d_dot + v, with v the super-twisting output for s2 (input gain +1).
+// u_b = m_b_d_dot + v, with v the super-twisting output for s2 (input gain +1); or, at the
+// autopilot's cycle, the pump driven to the set volume (pump_volume_law.hpp).
 
 #include <limits>
 
+#include "aug/control/pump_volume_law.hpp"
 #include "aug/control/references.hpp"
 #include "aug/control/sliding_channel.hpp"
 
 namespace aug::control {
 
+/// What sets the ballast rate at each (outer) sample.
+enum class BuoyancyLaw {
+  super_twisting,  ///< the paper's sliding loop on s2 (a rate command)
+  volume,          ///< the pump on/off toward m_b_d with a hysteresis (sampled form only)
+};
+
 template <class Scalar>
 struct BuoyancyControllerParams {
-  AlgorithmParams<Scalar> algorithm{};
+  BuoyancyLaw law = BuoyancyLaw::super_twisting;
+  AlgorithmParams<Scalar> algorithm{};  ///< law = super_twisting
+  /// law = volume: the pump starts when the measured |m_b - m_b_d| exceeds this [kg].
+  Scalar hysteresis = Scalar(0.001);
   /// The paper's known-disturbance term (-delta2 in u2_eq); off by default.
   bool known_disturbance = false;
   Scalar u_b_max = std::numeric_limits<Scalar>::infinity();  ///< |u_b| limit [kg/s]
@@ -20,13 +31,16 @@ struct BuoyancyControllerParams {
   Scalar m_b_min = -std::numeric_limits<Scalar>::infinity();
   Scalar m_b_max = std::numeric_limits<Scalar>::infinity();
 
-  Status validate() const noexcept {
+  // Out of line: keeps its temporaries off init()'s frame (MCU start-up stack).
+  [[gnu::noinline]] Status validate() const noexcept {
     if (!(u_b_max > Scalar(0)))
       return Error{"u_b_max", "must be > 0 (infinity for no limit)", static_cast<double>(u_b_max)};
     if (!(m_b_min < m_b_max))
       return Error{"m_b_max", "ballast capacity must exceed m_b_min", static_cast<double>(m_b_max),
                    true, static_cast<double>(m_b_min)};
-    return algorithm.validate();
+    if (!aug::detail::is_finite(hysteresis) || !(hysteresis >= Scalar(0)))
+      return Error{"hysteresis", "must be >= 0 and finite [kg]", static_cast<double>(hysteresis)};
+    return law == BuoyancyLaw::volume ? Status(Ok{}) : algorithm.validate();
   }
 };
 
@@ -55,9 +69,9 @@ class BuoyancyController {
     const Status st = p.validate();
     if (!st) return st;
     params_ = p;
-    const Status built = channel_.init(p.algorithm);  // validated with p: cannot fail here
     reset();
-    return built;
+    if (p.law == BuoyancyLaw::volume) return st;  // no algorithm
+    return channel_.init(p.algorithm);            // validated with p: cannot fail here
   }
 
   const Params& params() const noexcept { return params_; }
@@ -71,6 +85,10 @@ class BuoyancyController {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
     if (!prepare(m_b, ref, delta2, out, u_eq)) return out;
+    if (params_.law == BuoyancyLaw::volume) {  // a sampled law: no continuous form
+      out.valid = false;
+      return out;
+    }
     const Derivative<Scalar> d = channel_.evaluate(out.s2, z, shifted_limits(m_b, u_eq), bounds);
     out.valid = d.valid;
     out.z_dot = d.z_dot;
@@ -86,10 +104,19 @@ class BuoyancyController {
     BuoyancyOutput<Scalar> out;
     Scalar u_eq{};
     Scalar v{};
-    if (!prepare(m_b, ref, delta2, out, u_eq)) {
+    const bool volume = params_.law == BuoyancyLaw::volume;
+    if (!prepare(m_b, ref, delta2, out, u_eq) ||
+        (volume && !(aug::detail::is_finite(dt) && dt > Scalar(0)))) {
       channel_.refuse();
       held_ = true;
       return last_.u_b;
+    }
+    if (volume) {
+      out.u_b = pump_.update(m_b, out.s2, dt, params_.hysteresis, params_.u_b_max, params_.m_b_min,
+                             params_.m_b_max);
+      last_ = out;
+      held_ = false;
+      return out.u_b;
     }
     held_ = true;
     if (!channel_.step(out.s2, dt, shifted_limits(m_b, u_eq), v, bounds)) return last_.u_b;
@@ -107,6 +134,7 @@ class BuoyancyController {
   void clear_fault() noexcept { channel_.clear_fault(); }
   void reset() noexcept {
     channel_.reset();
+    pump_.reset();
     last_ = {};
     held_ = false;
   }
@@ -134,6 +162,7 @@ class BuoyancyController {
 
   Params params_{};
   detail::SlidingChannel<Scalar> channel_{};
+  PumpVolumeLaw<Scalar> pump_{};
   BuoyancyOutput<Scalar> last_{};
   bool held_ = false;
 };

@@ -25,6 +25,7 @@
 #include <complex>
 #include <limits>
 
+#include "aug/control/holding_law.hpp"
 #include "aug/control/lqi_pitch_controller.hpp"
 
 namespace aug::control {
@@ -73,10 +74,14 @@ struct DiscreteSlidingParams {
   Scalar k1{};      ///< [m^0.5/s], >= 0
   Scalar k2{};      ///< [m/s^2], >= 0
   SlidingDiscretisation discretisation = SlidingDiscretisation::implicit_euler;
+  /// The low-gain holding law once the reference has arrived (holding_law.hpp); inactive by
+  /// default.
+  HoldingParams<Scalar> hold{};
 
   Status validate() const noexcept {
     using aug::detail::is_finite;
-    const Status st = lqi.validate();
+    Status st = lqi.validate();
+    if (st) st = hold.validate();
     if (!st) return st;
     for (int i = 0; i < kSampledPitchStates; ++i)
       if (!is_finite(C[i])) return Error{"C", "surface must be finite", static_cast<double>(i)};
@@ -223,6 +228,7 @@ struct DiscreteSlidingSample {
   Scalar s_next{};           ///< s+ the reaching law asks of the next sample [m]
   Scalar z{};                ///< the super-twisting state after this update [m/s]
   bool on_surface = false;   ///< |w| <= T^2 k2: the implicit law steps onto s = 0
+  bool holding = false;      ///< the holding law set this command
   bool at_rail = false;      ///< the unclamped command was beyond the rail
   bool integrating = false;  ///< the pitch-error integral advanced
   bool held = false;         ///< refused (non-finite input): r_c is the previous accepted command
@@ -245,23 +251,37 @@ class DiscreteSlidingPitchController {
     const Status st = p.validate();
     if (!st) return st;
     p_ = p;
+    hold_ = p.lqi;
+    hold_.K = p.hold.K;
     reset();
     return Ok{};
   }
 
   /// One autopilot cycle (every T). A non-finite input is refused: the last accepted command is
   /// returned (zero before the first), the integral and z are unchanged and the fault latches.
+  /// With an active holding law (params().hold) the command is the holding law's once the
+  /// reference has arrived (see holding_law.hpp).
   [[nodiscard]] DiscreteSlidingSample<Scalar> update(const State& x,
                                                      const PitchReference<Scalar>& ref) noexcept {
     using std::sqrt;
-    if (!detail::pitch_input_finite(x, ref)) {
-      fault_ = true;
-      DiscreteSlidingSample<Scalar> held = last_;
-      held.held = true;
-      held.fault = true;
-      return held;
-    }
+    if (!detail::pitch_input_finite(x, ref)) return held_sample();
     const LqiPitchParams<Scalar>& l = p_.lqi;
+    const Scalar e = x[state::theta] - ref.theta_d, abs_e = e < Scalar(0) ? -e : e;
+    const Scalar rate = ref.theta_d_dot < Scalar(0) ? -ref.theta_d_dot : ref.theta_d_dot;
+    const Scalar change = ref.theta_d > theta_d_ ? ref.theta_d - theta_d_ : theta_d_ - ref.theta_d;
+    const bool still =
+        started_ && !(rate > p_.hold.still_rate) && !(change > p_.hold.still_rate * l.T);
+    theta_d_ = ref.theta_d;
+    started_ = true;
+    if (holding_) {
+      if (still && !(abs_e > p_.hold.release)) return hold_update(x, ref);
+      // The manoeuvre gains take over where the holding law's command is.
+      holding_ = false;
+      const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dh =
+          detail::pitch_deviation(x, ref, hold_, q_);
+      if (!start_at(x, ref, hold_.r_p1_trim - hold_.K.dot(dh))) return held_sample();
+    }
+    entry_count_ = still && p_.hold.active() && !(abs_e > p_.hold.band) ? entry_count_ + 1 : 0;
     const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx = detail::pitch_deviation(x, ref, l, q_);
     DiscreteSlidingSample<Scalar> out;
     out.e = dx[0];
@@ -303,6 +323,23 @@ class DiscreteSlidingPitchController {
     if (out.integrating) q_ += dq;
     // z enters the next command as + T dz: frozen if that pushes further past the window.
     if (!win.pushes_out(u, T * (z_next - z_))) z_ = z_next;
+    if (entry_count_ >= p_.hold.samples && p_.hold.active()) {
+      // Hand over the steady part of the command, the one the glide holds once the reference
+      // has arrived: the integral's term (the moment the trim does not know) and the terms on
+      // the speeds and the mass, which sit off the trim in a steady glide. The pitch and rate
+      // terms are mostly the noise times the manoeuvre gains and the mass carries the noise of
+      // the last commands, so the mass offset is the one that holds the manoeuvre law still,
+      //   d_r = -K_v dv - K_r d_r - K_q q   =>   d_r = -(K_v dv + K_q q) / (1 + K_r),
+      // from smooth terms only.
+      constexpr int iq = kSampledPitchStates - 1, ir = 4;
+      const Scalar kv = l.K[2] * dx[2] + l.K[3] * dx[3];
+      const Scalar d_r = -(kv + l.K[iq] * q_) / (Scalar(1) + l.K[ir]);
+      const Scalar steady = l.K[iq] * q_ + kv - hold_.K[2] * dx[2] - hold_.K[3] * dx[3] +
+                            (l.K[ir] - hold_.K[ir]) * d_r;
+      q_ = steady / hold_.K[iq];
+      holding_ = true;
+      entry_count_ = 0;
+    }
     out.q = q_;
     out.z = z_;
     out.fault = fault_;
@@ -314,6 +351,64 @@ class DiscreteSlidingPitchController {
   /// position r_p1) and z so that the reaching law asks s+ = lambda s, i.e. the first command is
   /// r_c = r_p1. Refuses a non-finite input or a law without integral gain; nothing changes then.
   [[nodiscard]] Status bumpless_start(const State& x, const PitchReference<Scalar>& ref) noexcept {
+    return start_at(x, ref, x[state::r_p1]);
+  }
+
+  /// The pitch-error integral [rad s].
+  Scalar integral() const noexcept { return q_; }
+  void set_integral(Scalar q) noexcept { q_ = q; }
+  /// The super-twisting state [m/s].
+  Scalar z() const noexcept { return z_; }
+  /// Whether the holding law flies (the reference has arrived).
+  bool holding() const noexcept { return holding_; }
+  const DiscreteSlidingSample<Scalar>& last() const noexcept { return last_; }
+  const Params& params() const noexcept { return p_; }
+  bool fault() const noexcept { return fault_; }
+  void clear_fault() noexcept { fault_ = false; }
+  void reset() noexcept {
+    q_ = Scalar(0);
+    z_ = Scalar(0);
+    last_ = {};
+    fault_ = false;
+    holding_ = started_ = false;
+    entry_count_ = 0;
+    theta_d_ = Scalar(0);
+  }
+
+ private:
+  // The holding law's cycle: the LQI with K_hold (same window, dead zone and anti-windup).
+  DiscreteSlidingSample<Scalar> hold_update(const State& x, const PitchReference<Scalar>& ref) {
+    const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx =
+        detail::pitch_deviation(x, ref, hold_, q_);
+    DiscreteSlidingSample<Scalar> out;
+    out.e = dx[0];
+    out.holding = true;
+    const Scalar u = hold_.r_p1_trim - hold_.K.dot(dx);
+    const detail::CommandWindow<Scalar> win = detail::command_window(hold_, x[state::r_p1]);
+    out.r_c = win.clamp(u);
+    out.at_rail = out.r_c != u;
+    const Scalar dq = detail::integral_increment(out.e, u, hold_, win);
+    out.integrating = dq != Scalar(0);
+    if (out.integrating) q_ += dq;
+    out.q = q_;
+    out.z = z_;
+    out.fault = fault_;
+    last_ = out;
+    return out;
+  }
+
+  DiscreteSlidingSample<Scalar> held_sample() noexcept {
+    fault_ = true;
+    DiscreteSlidingSample<Scalar> held = last_;
+    held.held = true;
+    held.fault = true;
+    return held;
+  }
+
+  // Sets the integral and z so that the manoeuvre law's command at (x, ref) is r_target, with
+  // the reaching law asking s+ = lambda s.
+  [[nodiscard]] Status start_at(const State& x, const PitchReference<Scalar>& ref,
+                                Scalar r_target) noexcept {
     using aug::detail::is_finite;
     using std::sqrt;
     const LqiPitchParams<Scalar>& l = p_.lqi;
@@ -321,7 +416,7 @@ class DiscreteSlidingPitchController {
     if (!(k_q != Scalar(0))) return Error{"K", "no integral gain to start from", 0.0};
     const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx0 =
         detail::pitch_deviation(x, ref, l, Scalar(0));
-    const Scalar q = (l.r_p1_trim - l.K.dot(dx0) - x[state::r_p1]) / k_q;
+    const Scalar q = (l.r_p1_trim - l.K.dot(dx0) - r_target) / k_q;
     if (!is_finite(q))  // (not converted: no double on an MCU's per-sample path)
       return Error{"x", "state or reference not finite", std::numeric_limits<double>::quiet_NaN()};
     const Scalar s = p_.C.dot(detail::pitch_deviation(x, ref, l, q));
@@ -344,26 +439,13 @@ class DiscreteSlidingPitchController {
     return Ok{};
   }
 
-  /// The pitch-error integral [rad s].
-  Scalar integral() const noexcept { return q_; }
-  void set_integral(Scalar q) noexcept { q_ = q; }
-  /// The super-twisting state [m/s].
-  Scalar z() const noexcept { return z_; }
-  const DiscreteSlidingSample<Scalar>& last() const noexcept { return last_; }
-  const Params& params() const noexcept { return p_; }
-  bool fault() const noexcept { return fault_; }
-  void clear_fault() noexcept { fault_ = false; }
-  void reset() noexcept {
-    q_ = Scalar(0);
-    z_ = Scalar(0);
-    last_ = {};
-    fault_ = false;
-  }
-
- private:
   Params p_{};
+  LqiPitchParams<Scalar> hold_{};  ///< p_.lqi with the holding gain
   Scalar q_{};
   Scalar z_{};
+  Scalar theta_d_{};  ///< the previous sample's reference [rad]
+  int entry_count_ = 0;
+  bool holding_ = false, started_ = false;
   DiscreteSlidingSample<Scalar> last_{};
   bool fault_ = false;
 };

@@ -89,6 +89,12 @@ struct EnumNames<control::Discretisation> {
        {control::Discretisation::implicit, "implicit"}}};
 };
 template <>
+struct EnumNames<control::BuoyancyLaw> {
+  static constexpr NameList<control::BuoyancyLaw, 2> list{
+      {{control::BuoyancyLaw::super_twisting, "super_twisting"},
+       {control::BuoyancyLaw::volume, "volume"}}};
+};
+template <>
 struct EnumNames<control::InputGain> {
   static constexpr NameList<control::InputGain, 2> list{
       {{control::InputGain::unnormalised, "unnormalised"},

@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "aug/control/cascade_zeros.hpp"
 #include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/core/error_message.hpp"
 #include "aug/estimation/estimated_controller.hpp"
@@ -328,12 +329,47 @@ inline control::DiscreteSlidingParams<double> design_outer_law(
   if (p.outer_law == control::OuterLaw::sliding) {
     const auto designed = control::design_discrete_sliding<double>(d);
     if (!designed) fail("sliding", designed.error());
-    return designed.value().params;
+    out = designed.value().params;
+  } else {
+    const auto designed = control::design_lqi<double>(d.lqi);
+    if (!designed) fail("lqi", designed.error());
+    out.lqi = designed.value().params;  // C = 0, lambda = 0, k1 = k2 = 0: the LQI
   }
-  const auto designed = control::design_lqi<double>(d.lqi);
-  if (!designed) fail("lqi", designed.error());
-  out.lqi = designed.value().params;  // C = 0, lambda = 0, k1 = k2 = 0: the LQI
+  // The holding law for the noise the run's sensors declare (ideal drives: with a servo's
+  // deadband it is not measured yet).
+  if (spec.holding && !drive.servo()) {
+    const auto& s = sc.loop.sensors.by_state;
+    control::PitchNoise noise;
+    noise.theta = s[state::theta].sigma;
+    noise.omega2 = s[state::omega2].sigma;
+    noise.v1 = s[state::v1].sigma;
+    noise.v3 = s[state::v3].sigma;
+    noise.r_p1 = s[state::r_p1].sigma;
+    noise.r_p1_dot = s[state::r_p1_dot].sigma;
+    const auto hold = control::design_holding<double>(d.lqi, noise);
+    if (!hold) fail("lqi", hold.error());
+    out.hold = hold.value().params;
+  }
   return out;
+}
+
+/// The sliding outer loop needs v -> s1_bar minimum phase (control/cascade_zeros.hpp) at both
+/// ends of the manoeuvre; a k_xi past the edge is refused, naming the key and the edge.
+inline void check_minimum_phase(const Scenario& sc, const CascadeSpec& spec,
+                                const control::CascadeParams<double>& p) {
+  for (const GlideSpec& g : {sc.initial, sc.reference}) {
+    const auto trim = compute_trim(p.nominal, g.glide_angle, g.speed);
+    if (!trim) continue;  // the run's own checks name an unreachable trim
+    if (const Status st = control::check_minimum_phase(p, trim.value()); !st)
+      throw std::invalid_argument("cascade." + spec.name + ".k_xi: " + to_message(st.error()));
+  }
+}
+
+/// The volume law's hysteresis when the file gives none: five standard deviations of the
+/// ballast sensor's noise (the noise alone starts the pump once in ~1.7 million samples), at
+/// least 1 g.
+inline double pump_hysteresis(const Scenario& sc) {
+  return std::max(5 * sc.loop.sensors.by_state[state::m_b].sigma, 1e-3);
 }
 
 template <class Record>
@@ -360,8 +396,17 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
     throw std::invalid_argument("cascade." + name +
                                 ": outer_law = " + std::string(name_of(params.outer_law)) +
                                 " is a sampled law: mode continuous cannot fly it");
+  if (params.buoyancy.law == control::BuoyancyLaw::volume) {
+    if (sc.loop.mode == Mode::continuous)
+      throw std::invalid_argument("cascade." + name +
+                                  ".buoyancy: law = volume is a sampled law: mode continuous "
+                                  "cannot fly it");
+    params.buoyancy.hysteresis =
+        std::isnan(spec.pump_hysteresis) ? pump_hysteresis(sc) : spec.pump_hysteresis;
+  }
   if (params.outer_law == control::OuterLaw::lqi || params.outer_law == control::OuterLaw::sliding)
     params.sliding = design_outer_law(sc, spec, params);
+  if (params.outer_law == control::OuterLaw::super_twisting) check_minimum_phase(sc, spec, params);
   const auto created = control::CascadeController<double>::create(params);
   if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
   auto loop = created.value();

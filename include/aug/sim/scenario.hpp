@@ -4,6 +4,7 @@
 // the controllers to compare (read from data/scenarios/*.toml by the apps).
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,12 @@ struct CascadeSpec {
     d.lqi.q_theta = 0;
     return d;
   }();
+  /// outer_law = lqi or sliding: hand over to the holding law designed for the sensors' declared
+  /// noise once the reference has arrived ([cascade.<name>.lqi] holding).
+  bool holding = true;
+  /// buoyancy law = volume: the hysteresis the file gives [kg]; NaN: pump_hysteresis() of the
+  /// run's ballast sensor.
+  double pump_hysteresis = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The default pitch weight of the outer LQI at sample time T [1/rad^2]: 1e3 T^(5/3) (T in s),
