@@ -221,6 +221,30 @@ TEMPLATE_TEST_CASE("Discrete sliding pitch law: design and update() do not alloc
           sum += a.update(x, ref).r_c;
         }
       }
+      // The holding law (designed for datasheet pitch noise, fixed sizes too): handed over and
+      // back as the reference steps every 2,000 cycles.
+      control::PitchNoise noise;
+      noise.theta = 0.0017;
+      noise.omega2 = 0.0035;
+      const auto h = control::design_holding<S>(d.lqi, noise);
+      created = created && h.ok() && h.value().params.active();
+      DiscreteSlidingParams<S> p = r.value().params;
+      if (h) p.hold = h.value().params;
+      auto c = DiscreteSlidingPitchController<S>::create(p);
+      created = created && c.ok();
+      if (c) {
+        DiscreteSlidingPitchController<S> a = c.value();
+        int handovers = 0;
+        for (int k = 0; k < n; ++k) {
+          PitchReference<S> rk = ref;
+          rk.theta_d += S(0.01) * S((k / 2000) % 2);
+          x[state::theta] = rk.theta_d + S(1e-4) * std::sin(S(k) * S(0.7));
+          const bool before = a.holding();
+          sum += a.update(x, rk).r_c;
+          handovers += a.holding() != before;
+        }
+        created = created && handovers > 10;
+      }
     }
     count = allocations();
   }

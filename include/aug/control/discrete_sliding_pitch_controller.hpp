@@ -315,12 +315,7 @@ class DiscreteSlidingPitchController {
     // Equivalent control of the sampled model: (C Bd)^-1 (s+ - C Ad x), C Ad = K + lambda C.
     const Scalar u = l.r_p1_trim - l.K.dot(dx) + (s_next - ls);
     out.s_next = s_next;
-    const detail::CommandWindow<Scalar> win = detail::command_window(l, x[state::r_p1]);
-    out.r_c = win.clamp(u);
-    out.at_rail = out.r_c != u;
-    const Scalar dq = detail::integral_increment(out.e, u, l, win);
-    out.integrating = dq != Scalar(0);
-    if (out.integrating) q_ += dq;
+    const detail::CommandWindow<Scalar> win = command(u, x, l, out);
     // z enters the next command as + T dz: frozen if that pushes further past the window.
     if (!win.pushes_out(u, T * (z_next - z_))) z_ = z_next;
     if (entry_count_ >= p_.hold.samples && p_.hold.active()) {
@@ -377,24 +372,32 @@ class DiscreteSlidingPitchController {
 
  private:
   // The holding law's cycle: the LQI with K_hold (same window, dead zone and anti-windup).
-  DiscreteSlidingSample<Scalar> hold_update(const State& x, const PitchReference<Scalar>& ref) {
+  DiscreteSlidingSample<Scalar> hold_update(const State& x,
+                                            const PitchReference<Scalar>& ref) noexcept {
     const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx =
         detail::pitch_deviation(x, ref, hold_, q_);
     DiscreteSlidingSample<Scalar> out;
     out.e = dx[0];
     out.holding = true;
-    const Scalar u = hold_.r_p1_trim - hold_.K.dot(dx);
-    const detail::CommandWindow<Scalar> win = detail::command_window(hold_, x[state::r_p1]);
-    out.r_c = win.clamp(u);
-    out.at_rail = out.r_c != u;
-    const Scalar dq = detail::integral_increment(out.e, u, hold_, win);
-    out.integrating = dq != Scalar(0);
-    if (out.integrating) q_ += dq;
+    (void)command(hold_.r_p1_trim - hold_.K.dot(dx), x, hold_, out);
     out.q = q_;
     out.z = z_;
     out.fault = fault_;
     last_ = out;
     return out;
+  }
+
+  // The unclamped command u into the window of the law l at x (out.r_c, out.at_rail) and the
+  // integral's anti-windup step (out.integrating); returns the window.
+  detail::CommandWindow<Scalar> command(Scalar u, const State& x, const LqiPitchParams<Scalar>& l,
+                                        DiscreteSlidingSample<Scalar>& out) noexcept {
+    const detail::CommandWindow<Scalar> win = detail::command_window(l, x[state::r_p1]);
+    out.r_c = win.clamp(u);
+    out.at_rail = out.r_c != u;
+    const Scalar dq = detail::integral_increment(out.e, u, l, win);
+    out.integrating = dq != Scalar(0);
+    if (out.integrating) q_ += dq;
+    return win;
   }
 
   DiscreteSlidingSample<Scalar> held_sample() noexcept {
