@@ -296,7 +296,8 @@ int main(int argc, char** argv) {
     // not fail it.
     return r.result.status == sim::RunStatus::ok || r.result.status == sim::RunStatus::saturated ||
            r.result.status == sim::RunStatus::stalled ||
-           r.result.status == sim::RunStatus::off_target;
+           r.result.status == sim::RunStatus::off_target ||
+           r.result.status == sim::RunStatus::low_margin;
   });
   return all_ok ? 0 : kExitRunFailed;
 }

@@ -94,9 +94,10 @@ struct UncertainVariable {
 /// Which runs count as successes ([success]).
 struct SuccessCriterion {
   bool ok = true, saturated = false, stalled = false, off_target = false;  ///< statuses accepted
-  double theta_sse_max = std::numeric_limits<double>::infinity();          ///< [rad]
-  double theta_settling_max = std::numeric_limits<double>::infinity();     ///< [s]
-  double m_em_settling_max = std::numeric_limits<double>::infinity();      ///< [s]
+  bool low_margin = true;  ///< in spec with a margin warning: a success unless the file says
+  double theta_sse_max = std::numeric_limits<double>::infinity();       ///< [rad]
+  double theta_settling_max = std::numeric_limits<double>::infinity();  ///< [s]
+  double m_em_settling_max = std::numeric_limits<double>::infinity();   ///< [s]
 };
 
 /// The [uncertainty] and [success] sections of a scenario file.
@@ -109,11 +110,11 @@ struct UncertaintySpec {
 /// The statuses of a draw's run: the closed loop's, and "refused" (the drawn scenario cannot be
 /// flown: an invalid plant, a trim out of reach).
 inline const char* status_name(int s) {
-  static const char* const names[] = {"ok",      "envelope",   "solver", "saturated",
-                                      "stalled", "off_target", "refused"};
+  static const char* const names[] = {"ok",      "envelope",   "solver",     "saturated",
+                                      "stalled", "off_target", "low_margin", "refused"};
   return names[s];
 }
-constexpr int kStatusRefused = 6;
+constexpr int kStatusRefused = 7;
 
 namespace detail {
 
@@ -245,6 +246,7 @@ inline UncertaintySpec read_uncertainty(const std::filesystem::path& path) {
   spec.success.saturated = s.flag("accept_saturated", false);
   spec.success.stalled = s.flag("accept_stalled", false);
   spec.success.off_target = s.flag("accept_off_target", false);
+  spec.success.low_margin = s.flag("accept_low_margin", true);
   spec.success.theta_sse_max =
       s.positive("theta_sse_max_deg", spec.success.theta_sse_max / kDeg) * kDeg;
   spec.success.theta_settling_max =
@@ -330,7 +332,8 @@ inline bool succeeded(const SuccessCriterion& c, int status, const sim::Metrics&
   const bool status_ok = (status == int(sim::RunStatus::ok) && c.ok) ||
                          (status == int(sim::RunStatus::saturated) && c.saturated) ||
                          (status == int(sim::RunStatus::stalled) && c.stalled) ||
-                         (status == int(sim::RunStatus::off_target) && c.off_target);
+                         (status == int(sim::RunStatus::off_target) && c.off_target) ||
+                         (status == int(sim::RunStatus::low_margin) && c.low_margin);
   const auto within = [](double v, double max) { return std::isinf(max) || v <= max; };
   return status_ok && within(m.theta_sse, c.theta_sse_max) &&
          within(m.theta_settling_time, c.theta_settling_max) &&

@@ -190,3 +190,21 @@ TEST_CASE("autopilot cycle: a k_xi past the cascade's minimum-phase edge is refu
                                                Catch::Contains("right half-plane") &&
                                                Catch::Contains("limit 35."));
 }
+
+TEST_CASE("margin warning: a loop near its actuator's limit while in spec ends low_margin",
+          "[apps][autopilot]") {
+  // The paper's disturbance enters the inner loop: |u_eq + z| / w1_max ~ 0.50 at its amplitude,
+  // 0.87-0.89 at 1.75x (STW still within 0.06 deg: in spec, warned).
+  aug::sim::Scenario sc = aug::apps::read_scenario_file(fs::path(AUG_SOURCE_DIR) / "data" /
+                                                        "scenarios" / "disturbance.toml");
+  const auto nominal = aug::apps::run_scenario(sc, "stw", [](const aug::sim::TraceRow&) {});
+  CHECK(nominal.result.status == aug::sim::RunStatus::ok);
+  CHECK(nominal.metrics.margin_peak == Approx(0.50).margin(0.02));
+  sc.loop.disturbance.a1 *= 1.75;
+  sc.loop.disturbance.a2 *= 1.75;
+  const auto near = aug::apps::run_scenario(sc, "stw", [](const aug::sim::TraceRow&) {});
+  CHECK(near.metrics.theta_sse < sc.pitch_tolerance);
+  CHECK(near.metrics.margin_peak > aug::sim::kMarginWarning);
+  CHECK(near.result.status == aug::sim::RunStatus::low_margin);
+  CHECK_THAT(std::string(near.result.reason), Catch::Contains("low margin"));
+}

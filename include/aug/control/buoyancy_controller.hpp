@@ -49,6 +49,8 @@ struct BuoyancyOutput {
   Scalar u_b{};    ///< ballast-rate command, after the limit [kg/s]
   Scalar s2{};     ///< sliding variable [kg]
   Scalar z_dot{};  ///< dz/dt (continuous form)
+  /// |u_eq + z| / u_b_max of the sliding loop (sampled form; 0 with no limit or the volume law)
+  Scalar margin{};
   bool valid = true;
 };
 
@@ -121,6 +123,10 @@ class BuoyancyController {
     held_ = true;
     if (!channel_.step(out.s2, dt, shifted_limits(m_b, u_eq), v, bounds)) return last_.u_b;
     out.u_b = u_eq + v;
+    const Scalar used = u_eq + channel_.z();
+    out.margin = params_.u_b_max < std::numeric_limits<Scalar>::infinity()
+                     ? (used < Scalar(0) ? -used : used) / params_.u_b_max
+                     : Scalar(0);
     last_ = out;
     held_ = false;
     return out.u_b;

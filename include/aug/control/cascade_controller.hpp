@@ -135,6 +135,10 @@ class CascadeController {
     if (!inner_.step(in.s_r, dt, inner_limits(in.u_eq), v_inner, inner_bounds_at(x, inner_b)))
       return hold(out);
     const Scalar w1 = in.u_eq + v_inner;
+    const Scalar used = in.u_eq + inner_.z();
+    const Scalar inner_margin = p_.w1_max < std::numeric_limits<Scalar>::infinity()
+                                    ? (used < Scalar(0) ? -used : used) / p_.w1_max
+                                    : Scalar(0);
     r_p1_sum_ += x[state::r_p1];
     u_eq_sum_ += in.u_eq;
     if (last_of_interval && p_.outer_law == OuterLaw::super_twisting) {
@@ -159,6 +163,8 @@ class CascadeController {
     out.s2 = outer_sample ? buoyancy_.last().s2 : x[state::m_b] - ref.buoyancy.m_b_d;
     out.s_m = in.s_r;
     out.saturated = track_saturation(dt);
+    const Scalar buoyancy_margin = buoyancy_.last().margin;
+    out.margin = inner_margin > buoyancy_margin ? inner_margin : buoyancy_margin;
     out.held = buoyancy_.held();  // the buoyancy loop may refuse on its own (non-finite result)
     out.fault = fault();
     last_u_ = out.u;

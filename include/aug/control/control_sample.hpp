@@ -22,6 +22,11 @@ struct ControlSample {
   /// An actuator (mass command at the rail, w1, pump rate or tank) has been at its limit longer
   /// than the structure's saturation_time: out of authority. Sticky until reset().
   bool saturated = false;
+  /// The authority the cascade's inner and buoyancy sliding loops use, the larger of
+  /// |u_eq + z| / limit (w1_max, u_b_max): z converges to minus the disturbance while the loop
+  /// slides, so near 1 a slightly larger disturbance is out of reach. 0 without finite limits
+  /// and in the paper's law.
+  Scalar margin{};
   /// update(): this sample was refused (non-finite state, reference or dt, invalid limits, or a
   /// non-finite internal result), by at least one channel: the refused commands are the previous
   /// accepted ones (zero before the first) and the refused loops' integrals did not advance.

@@ -70,8 +70,10 @@ struct LoopOptions {
 /// pitch is off target: out of authority (sim::run);
 /// stalled: completed, but the speed through the water fell below the stall speed too long;
 /// off_target: completed, but the pitch never settled on its target or ended farther from it
-/// than the scenario's tolerance (sim::run; a single manoeuvre, not a mission).
-enum class RunStatus { ok, envelope, solver, saturated, stalled, off_target };
+/// than the scenario's tolerance (sim::run; a single manoeuvre, not a mission);
+/// low_margin: completed within spec, but a sliding loop uses most of its actuator's authority in
+/// the steady window (Metrics::margin_peak above sim::kMarginWarning): a warning.
+enum class RunStatus { ok, envelope, solver, saturated, stalled, off_target, low_margin };
 
 struct RunResult {
   RunStatus status = RunStatus::ok;

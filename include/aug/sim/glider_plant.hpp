@@ -252,6 +252,7 @@ class GliderPlant {
     r.z2 = cs.z2;
     r.s_m = cs.s_m;
     r.saturated = cs.saturated ? 1.0 : 0.0;
+    r.margin = double(cs.margin);
     return r;
   }
 

@@ -46,6 +46,9 @@ struct Metrics {
   double depth_rate_settling_time = nan;  ///< [s] |z_dot - z_dot_ref| into its band
   double mass_settled_travel_rate = nan;  ///< [m/min] mass travel per minute after pitch settling
   double pump_switch_rate = nan;  ///< [1/min] changes of sign(u_b) per minute after m_em settling
+  /// [1] max of the trace's margin (|u_eq + z| / limit of the cascade's inner and buoyancy
+  /// loops) over the steady window once the pitch settled
+  double margin_peak = nan;
   // The whole run (any run; a mission's are its totals, the sums of yos.csv):
   double distance_ground = 0;  ///< [m] horizontal displacement over ground
   double distance_water = 0;   ///< [m] the same through the water
@@ -92,7 +95,7 @@ struct GlideTarget {
 /// The metrics that judge one manoeuvre (a step from t = 0 against one target, the last 10 s and
 /// 20 s of the run): NaN for a mission, whose last seconds are one leg (docs/metrics.md
 /// "Missions in metrics.csv").
-inline constexpr std::array<double Metrics::*, 17> single_manoeuvre_metrics{
+inline constexpr std::array<double Metrics::*, 18> single_manoeuvre_metrics{
     &Metrics::theta_settling_time,
     &Metrics::theta_sse,
     &Metrics::m_em_settling_time,
@@ -109,7 +112,8 @@ inline constexpr std::array<double Metrics::*, 17> single_manoeuvre_metrics{
     &Metrics::speed_settling_time,
     &Metrics::depth_rate_settling_time,
     &Metrics::mass_settled_travel_rate,
-    &Metrics::pump_switch_rate};
+    &Metrics::pump_switch_rate,
+    &Metrics::margin_peak};
 
 namespace detail {
 /// Entry into a band for good: the last time |e| entered max(2 % of the first |e|, floor).
@@ -137,8 +141,8 @@ class SettlingTracker {
 
 /// Max |s| and travel sum |dy| since a loop last entered its band.
 struct SinceSettled {
-  double band = 0, band2 = 0, travel = 0, t0 = 0;
-  void restart(double t) { *this = {0, 0, 0, t}; }
+  double band = 0, band2 = 0, travel = 0, t0 = 0, margin = 0;
+  void restart(double t) { *this = {0, 0, 0, t, 0}; }
 };
 }  // namespace detail
 
@@ -233,6 +237,7 @@ class MetricsAccumulator {
     if (std::isfinite(m.theta_settling_time)) {
       m.s1_band = pitch_.band;
       m.s_m_band = pitch_.band2;
+      m.margin_peak = pitch_.margin;
       if (t_end > pitch_.t0) m.mass_travel_rate = pitch_.travel / (t_end - pitch_.t0) * 60.0;
     }
     if (std::isfinite(m.m_em_settling_time)) {
@@ -306,6 +311,7 @@ class MetricsAccumulator {
     if (steady && theta_.inside()) {
       pitch_.band = std::max(pitch_.band, std::abs(r.s1));
       pitch_.band2 = std::max(pitch_.band2, std::abs(r.s_m));
+      pitch_.margin = std::max(pitch_.margin, r.margin);
     }
     if (steady && m_em_.inside()) buoyancy_.band = std::max(buoyancy_.band, std::abs(r.s2));
     tail_[head_] = {r.t, e_theta, e_m_em};
@@ -361,7 +367,7 @@ struct MetricColumn {
 
 template <>
 struct Columns<Metrics> {
-  static constexpr std::array<MetricColumn, 39> list{{
+  static constexpr std::array<MetricColumn, 40> list{{
       {"theta_settling_time", "s", "entry into the pitch band for good (completed runs)",
        &Metrics::theta_settling_time},
       {"theta_sse", "rad", "mean |theta - theta_target| over the last 10 s", &Metrics::theta_sse},
@@ -412,6 +418,10 @@ struct Columns<Metrics> {
       {"pump_switch_rate", "1/min",
        "changes of sign(u_b) (on, off, reversed) per minute after the net buoyancy settled",
        &Metrics::pump_switch_rate},
+      {"margin_peak", "1",
+       "max of the trace's margin (|u_eq + z| / limit, the cascade's inner and buoyancy loops) in "
+       "the steady window once the pitch settled",
+       &Metrics::margin_peak},
       {"distance_ground", "m", "horizontal displacement over ground over the run",
        &Metrics::distance_ground},
       {"distance_water", "m",

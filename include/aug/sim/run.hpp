@@ -29,6 +29,12 @@
 
 namespace aug::sim {
 
+/// A completed run in spec whose sliding loops use more than this share of an actuator's limit
+/// in the steady window (Metrics::margin_peak) ends `low_margin`: z converges to minus the
+/// disturbance, so the loop has less than a fifth of its authority left for a larger one
+/// (docs/autopilot-rate.md "Margin warning").
+constexpr double kMarginWarning = 0.8;
+
 struct RunOutcome {
   RunResult result{};
   Metrics metrics{};
@@ -211,6 +217,12 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
   } else if (completed && missed) {
     out.result.status = RunStatus::off_target;
     std::snprintf(out.result.reason, sizeof out.result.reason, "off target: %s", off);
+  } else if (completed && out.metrics.margin_peak > kMarginWarning) {
+    out.result.status = RunStatus::low_margin;
+    std::snprintf(out.result.reason, sizeof out.result.reason,
+                  "low margin: a sliding loop uses %.0f %% of its actuator's limit in the steady "
+                  "window (|u_eq + z| / limit, warning above %.0f %%)",
+                  100 * out.metrics.margin_peak, 100 * kMarginWarning);
   }
   return out;
 }

@@ -26,6 +26,7 @@ struct TraceRow {
   double z1 = 0, z2 = 0;          ///< super-twisting integrals of the pitch and buoyancy loops
   double s_m = 0;                 ///< inner mass-position surface of the cascade [m/s]
   double saturated = 0;           ///< 1 once an actuator sat at its limit too long, else 0
+  double margin = 0;              ///< authority the inner and buoyancy loops use (cascade)
   // The ocean (aug/sim/ocean.hpp) and the vertical speed.
   double rho = 1025;   ///< water density at the hull [kg/m^3]
   double m_df = 0;     ///< displaced-fluid mass the plant sees [kg]
@@ -46,7 +47,7 @@ struct TraceRow {
 template <>
 struct Columns<TraceRow> {
   using R = TraceRow;
-  static constexpr std::array<Column<R>, 48> list{{
+  static constexpr std::array<Column<R>, 49> list{{
       {"t", "s", "time", [](const R& r) { return r.t; }},
       {"theta", "rad", "pitch angle", [](const R& r) { return r.x[state::theta]; }},
       {"omega2", "rad/s", "pitch rate", [](const R& r) { return r.x[state::omega2]; }},
@@ -84,6 +85,9 @@ struct Columns<TraceRow> {
        [](const R& r) { return r.s_m; }},
       {"saturated", "1", "1 once an actuator has sat at its limit longer than saturation_time",
        [](const R& r) { return r.saturated; }},
+      {"margin", "1",
+       "max over the cascade's inner and buoyancy loops of |u_eq + z| / limit (0: no limit)",
+       [](const R& r) { return r.margin; }},
       {"theta_seen", "rad", "pitch the control law used (sensor reading or estimate)",
        [](const R& r) { return r.x_seen[state::theta]; }},
       {"omega2_seen", "rad/s", "pitch rate the control law used",
