@@ -16,12 +16,17 @@ for T in 0.25 1 4; do
   "$sim" --scenario data/scenarios/autopilot_cycle.toml --outer-sample-time "$T" \
     --thin 1000 --out "$out/T$T" >/dev/null || true
 done
+# The noisy file as it is (the laws see the sensors) and with the EKF in the loop.
 for seed in 1 2 3 4 5; do
   sed "s/^seed = 1$/seed = $seed/" data/scenarios/autopilot_noise.toml >"$out/autopilot_noise_s$seed.toml"
+  sed "s/^seed = 1$/seed = $seed\nestimator = \"ekf\"/" data/scenarios/autopilot_noise.toml \
+    >"$out/autopilot_noise_ekf_s$seed.toml"
   for T in 0.25 1 4; do
-    mkdir -p "$out/noise_T$T/s$seed"
-    "$sim" --scenario "$out/autopilot_noise_s$seed.toml" --outer-sample-time "$T" \
-      --thin 1000 --out "$out/noise_T$T/s$seed" >/dev/null || true
+    for v in noise noise_ekf; do
+      mkdir -p "$out/${v}_T$T/s$seed"
+      "$sim" --scenario "$out/autopilot_${v}_s$seed.toml" --outer-sample-time "$T" \
+        --thin 1000 --out "$out/${v}_T$T/s$seed" >/dev/null || true
+    done
   done
 done
 /usr/bin/python3 - "$out" <<'PY'
@@ -81,6 +86,7 @@ def noise_cell(rs):
 
 clean = table(runs_of(lambda T: ["T" + T]), clean_cell)
 noisy = table(runs_of(lambda T: [f"noise_T{T}/s{s}" for s in range(1, 6)]), noise_cell)
+ekf = table(runs_of(lambda T: [f"noise_ekf_T{T}/s{s}" for s in range(1, 6)]), noise_cell)
 print(clean)
 print()
 print("Under datasheet noise (data/scenarios/autopilot_noise.toml, seeds 1-5): the slowest settling /")
@@ -88,6 +94,11 @@ print("mean (worst) final-10-s error / battery travel after settling / pump swit
 print("pumped after the net buoyancy settled, and how many runs ended `ok`:")
 print()
 print(noisy)
+print()
+print("The same with the EKF in the loop (`[sensors] estimator = \"ekf\"`: the laws see its estimates):")
+print()
+print(ekf)
 write_between(["docs/autopilot-rate.md", "README.md"], "autopilot", clean)
 write_between(["docs/autopilot-rate.md"], "autopilot-noise", noisy)
+write_between(["docs/autopilot-rate.md"], "autopilot-noise-ekf", ekf)
 PY
