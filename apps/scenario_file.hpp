@@ -73,6 +73,13 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   read_events(top, sc.plant, sc.loop.events, file);
   read_envelope(top.section("envelope"), sc.loop.envelope);
   const Actuators act = read_actuators(top.section("actuators"), sc.loop.actuators, file);
+  // The EKF predicts with the controller's commands [w1, u_b]; servo drives fly their own
+  // (measured on slocum_autopilot with datasheet noise: 1.3-1.4 deg off, saturated).
+  if (sc.estimator == sim::Estimator::ekf && act.servo)
+    top.section("sensors").fail("estimator",
+                                "\"ekf\" cannot fly with servo drives ([actuators] model = "
+                                "\"servo\"): it predicts with the controller's w1 and u_b, which "
+                                "the drives do not apply");
   bool initial_clipped = false;
   check_reachable(initial, sc.plant, sc.initial, act, false, initial_clipped);
   if (!mission) check_reachable(reference, sc.model, sc.reference, act, clip, sc.reference_clipped);

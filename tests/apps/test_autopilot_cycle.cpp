@@ -208,3 +208,19 @@ TEST_CASE("margin warning: a loop near its actuator's limit while in spec ends l
   CHECK(near.result.status == aug::sim::RunStatus::low_margin);
   CHECK_THAT(std::string(near.result.reason), Catch::Contains("low margin"));
 }
+
+TEST_CASE("the EKF with servo drives is refused, naming the key", "[apps][autopilot]") {
+  std::ifstream in(fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "slocum_autopilot.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text += "\n[sensors]\nestimator = \"ekf\"\n";
+  const fs::path p = aug::test::scratch_path("autopilot") / "slocum_ekf.toml";
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+  try {
+    (void)aug::apps::read_scenario_file(p);
+    FAIL("accepted");
+  } catch (const aug::apps::ScenarioError& e) {
+    CHECK_THAT(std::string(e.what()),
+               Catch::Contains("sensors.estimator") && Catch::Contains("servo drives"));
+  }
+}
