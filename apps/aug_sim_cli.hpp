@@ -112,9 +112,11 @@ inline std::unique_ptr<CLI::App> make_sim_cli(SimOptions& o) {
       ->check(CLI::IsMember({"shaped", "step"}));
   app->add_option("--sample-time", o.sample_time,
                   "control sample time Ts [s] (default: the file's)");
-  app->add_option("--outer-sample-time", o.outer_sample_time,
-                  "the cascade's outer (pitch and buoyancy) sample time [s], a whole multiple of "
-                  "Ts; the mass loop runs at Ts (default: the file's outer_sample_time)");
+  app->add_option(
+      "--outer-sample-time", o.outer_sample_time,
+      "the cascade's outer (pitch and buoyancy) sample time [s], a whole multiple of "
+      "Ts; the mass loop runs at Ts; sets every cascade's, also one with its own [cascade.<name>] "
+      "outer_sample_time (default: the file's)");
   app->add_option("--duration", o.duration, "simulated time [s] (default: the file's)");
   app->add_option("--out", o.out_dir, "output folder DIR")->capture_default_str();
   const unsigned cores = std::thread::hardware_concurrency();
@@ -167,7 +169,11 @@ inline void prepare_run(sim::Scenario& sc, const std::filesystem::path& file, co
   if (!o.integrator.empty()) sc.integrator = *sim::parse_name<sim::Integrator>(o.integrator);
   if (!o.pitch_reference.empty()) sc.shape_pitch = o.pitch_reference == "shaped";
   if (o.sample_time) sc.loop.sample_time = *o.sample_time;
-  if (o.outer_sample_time) sc.outer_sample_time = *o.outer_sample_time;
+  if (o.outer_sample_time) {  // every cascade's: the option is the one rate of the run
+    sc.outer_sample_time = *o.outer_sample_time;
+    for (auto& c : sc.cascades)
+      c.outer_sample_time = 0;
+  }
   if (o.duration) sc.loop.duration = *o.duration;
   sc.loop.continue_past_envelope = o.continue_past;
   if (const Status st = sc.loop.validate(); !st)
@@ -180,6 +186,16 @@ inline void prepare_run(sim::Scenario& sc, const std::filesystem::path& file, co
         ") must be a whole multiple >= 1 of the sample time " + g(sc.loop.sample_time, 17) +
         " s (" + (o.sample_time ? "--sample-time" : "key 'sample_time'") + ")");
   }
+  for (const auto& c : sc.cascades)
+    if (c.outer_sample_time > 0 && !sim::outer_decimation(sc, &c)) {
+      using run_checks_detail::g;
+      throw std::invalid_argument(
+          file.string() + ": outer sample time " + g(c.outer_sample_time, 17) +
+          " s (key 'cascade." + c.name +
+          ".outer_sample_time') must be a whole multiple >= 1 of the sample time " +
+          g(sc.loop.sample_time, 17) + " s (" +
+          (o.sample_time ? "--sample-time" : "key 'sample_time'") + ")");
+    }
   if (sc.loop.mode == sim::Mode::continuous && sc.integrator == sim::Integrator::cvode)
     throw std::invalid_argument(
         mode_integrator_conflict(file, !o.mode.empty(), !o.integrator.empty()));

@@ -133,7 +133,9 @@ def ok(tab, sc):
 for sc, label in (("nominal", "nominal"), ("parameter_variation", "parameter variation"), ("disturbance", "disturbance")):
     ts_c = [float(cascade[(sc, c)]["theta_settling_time"]) for c in ("stw", "vgstw")]
     if abs(ts_c[0] - ts_c[1]) < 1:
-        verdict = ("refuted: both settle alike (difference %.2f s); the algorithms do not differ in pitch settling"
+        verdict = ("not reproduced; cannot be told apart in this setup: both settle alike (difference %.2f s), "
+                   "the settling is the reference shaper's and the matched delta1 enters the inner loop, "
+                   "which rejects it (\"The laws compared on a pitch moment\" below: a disturbance the pitch loop sees)"
                    % abs(ts_c[0] - ts_c[1]))
     else:
         verdict = ("not a like-for-like test: the cascade's 0.25 s outer loops carry different gains (docs/cascade.md "
@@ -144,8 +146,8 @@ for sc, label in (("nominal", "nominal"), ("parameter_variation", "parameter var
 for sc in ("disturbance", "nominal"):
     s1 = [float(cascade[(sc, c)]["s1_band"]) for c in ("stw", "vgstw")]
     sm = [float(cascade[(sc, c)]["s_m_band"]) for c in ("stw", "vgstw")]
-    verdict = ("refuted in the cascade: the s1 bands are within a factor of 10 (STW %.1e, VGSTW %.1e rad/s); the matched delta1 enters the inner loop, "
-               "whose s_m bands are STW %.1e, VGSTW %.1e m/s" % (s1[0], s1[1], sm[0], sm[1]))
+    verdict = ("not reproduced; cannot be told apart in this setup: the s1 bands are within a factor of 10 (STW %.1e, VGSTW %.1e rad/s); "
+               "the matched delta1 enters the inner loop, whose s_m bands are STW %.1e, VGSTW %.1e m/s" % (s1[0], s1[1], sm[0], sm[1]))
     print(f"| {sc}: \\|s1\\| < 5e-5 (VGSTW) vs 5e-3 (STW) | 5e-5 / 5e-3 rad/s | {pair(cascade, sc, 's1_band')} rad/s | "
           f"{'-' if not ok(step, sc) else pair(step, sc, 's1_band')} / {pair(shaped, sc, 's1_band')} rad/s | {verdict} |")
 PY
@@ -277,6 +279,8 @@ PY
   echo "cascade\"): settling time (2 %) / mean pitch error over the last 10 s, 120 s, ideal actuators."
   echo
   bash scripts/results_autopilot.sh "$sim" "$tmp/autopilot"
+  echo
+  bash scripts/results_comparison.sh "$sim" "$tmp/comparison" figures/comparison
   echo
   echo "## Figures"
   echo

@@ -6,13 +6,13 @@
 # Usage: scripts/robustness.sh OUT.md [--draws N] [--evaluations M] [--figures DIR]
 #   (after the build; --figures: tools/plot_mc.py's figures of the shipped gains' run into DIR,
 #   and the section shows two of them, DIR given relative to docs/)
-# About 2-3 minutes on 2 cores with the defaults (200 held-out draws, 40 evaluations each).
+# About 2-3 minutes on 2 cores with the defaults (200 held-out draws, 60 evaluations each).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=$1
 shift
 draws=200
-evaluations=40
+evaluations=60
 figures=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -31,15 +31,31 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 file=data/mc/robustness.toml
 seed=$(sed -n 's/^holdout_seed = \([0-9]*\).*/\1/p' "$file")
-# aug_tune's own held-out evaluation is aug_mc's below (the same draws): skipped there.
-sed 's/^holdout_draws = .*/holdout_draws = 0/' "$file" > "$work/robustness.toml"
 controllers=(stw vgstw vgsta)
+# An equal budget per algorithm: the same evaluations and training draws, over the cascade's
+# four shared gains and the algorithm's own outer and inner gains (x0.25 .. x4 of the file's,
+# log-scaled); aug_tune's own held-out evaluation is aug_mc's below (the same draws): skipped.
+for c in "${controllers[@]}"; do
+  /usr/bin/python3 - "$file" "$c" > "$work/robustness_$c.toml" <<'PY'
+import re, sys, tomllib
+path, c = sys.argv[1:3]
+text = open(path).read()
+assert text.rstrip().splitlines()[-1].startswith("k_xi"), "[tune.gains] must end the file"
+text = re.sub(r"^holdout_draws = .*$", "holdout_draws = 0", text, flags=re.M)
+cascade = tomllib.loads(text)["cascade"][c]
+own = {"stw": ("k1", "k2"), "generalized": ("k1", "k2", "k3"),
+       "variable_gain": ("beta", "epsilon", "delta")}[cascade["algorithm"]]
+lines = [f"{loop}.{k} = {{ lo = {cascade[loop][k] / 4!r}, hi = {cascade[loop][k] * 4!r}, log = true }}"
+         for loop in ("outer", "inner") for k in own]
+print(text.rstrip() + "\n" + "\n".join(lines))
+PY
+done
 "$mc" --scenario "$file" --draws "$draws" --seed "$seed" "${controllers[@]/#/--controller=}" \
   --out "$work/shipped" >/dev/null
 for c in "${controllers[@]}"; do
-  "$tune" --scenario "$work/robustness.toml" --controller "$c" --max-evaluations "$evaluations" \
+  "$tune" --scenario "$work/robustness_$c.toml" --controller "$c" --max-evaluations "$evaluations" \
     --out "$work/tune-$c" >/dev/null
-  "$mc" --scenario "$work/tune-$c/robustness_tuned.toml" --draws "$draws" --seed "$seed" \
+  "$mc" --scenario "$work/tune-$c/robustness_${c}_tuned.toml" --draws "$draws" --seed "$seed" \
     --controller "$c" --out "$work/tuned-$c" >/dev/null
 done
 if [ -n "$figures" ]; then
@@ -64,20 +80,21 @@ print(f"`data/mc/robustness.toml` (the paper's disturbance manoeuvre; docs/monte
       "disturbance amplitudes x0-2 and frequency 0.3-5 rad/s (log-uniform), initial dive "
       "-15..-40 deg and reference climb 15..40 deg at 0.2-0.45 m/s; success = status ok and "
       "pitch sse <= 0.1 deg. Success rate with its 95 % Wilson interval. Tuned: `aug_tune` "
-      f"(BOBYQA, {evaluations} evaluations, 16 training draws of another seed) over the "
-      "cascade's c1, c_r, filter_omega and k_xi, the file's cost weights.")
+      f"(BOBYQA, the same budget for each: {evaluations} evaluations, 16 training draws of another "
+      "seed) over the cascade's c1, c_r, filter_omega and k_xi and the algorithm's own outer and "
+      "inner gains (k1, k2 for stw; k1, k2, k3 for vgstw; beta, epsilon, delta for vgsta; "
+      "x0.25 .. x4 of the file's), the file's cost weights.")
 print()
-print("| controller | shipped gains | tuned gains | tuned c1, c_r, filter_omega, k_xi | training cost shipped -> tuned |")
+print("| controller | shipped gains | tuned gains | tuned gains (shipped) | training cost shipped -> tuned |")
 print("|---|---|---|---|---|")
 for c in controllers:
     report = open(os.path.join(work, f"tune-{c}", "tune_report.md")).read()
-    gains = re.findall(r"^\| (c1|c_r|filter_omega|k_xi) \| [^|]+\| [^|]+\| [^|]+\| ([^|]+) \| ([^|]+) \|$",
+    gains = re.findall(r"^\| ([a-z_0-9.]+) \| [^|]+\| [^|]+\| (?:yes|no) \| ([^|]+) \| ([^|]+) \|$",
                        report, re.M)
     cost = re.search(r"^\| \*\*cost\*\* \| \| ([^|]+) \| ([^|]+) \|", report, re.M)
-    g = ", ".join(f"{t.strip()}" for _, _, t in gains)
-    shipped = ", ".join(f"{s.strip()}" for _, s, _ in gains)
+    g = ", ".join(f"{k} {t.strip()} ({s.strip()})" for k, s, t in gains)
     print(f"| {c} | {pct(rate(os.path.join(work, 'shipped'), c))} | "
-          f"{pct(rate(os.path.join(work, f'tuned-{c}'), c))} | {g} (shipped {shipped}) | "
+          f"{pct(rate(os.path.join(work, f'tuned-{c}'), c))} | {g} | "
           f"{cost.group(1).strip()} -> {cost.group(2).strip()} |")
 print()
 for c in controllers:

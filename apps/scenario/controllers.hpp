@@ -145,16 +145,24 @@ inline void read_outer_law(Section& s, sim::CascadeSpec& c) {
   pilot.done();
 }
 
-/// [cascade.<name>]: the cascade with its outer, inner and buoyancy loops and the actuators.
+/// [cascade.<name>]: the cascade with its outer, inner and buoyancy loops and the actuators;
+/// its own outer_sample_time (a whole multiple of `sample_time`) where it gives one.
 inline sim::CascadeSpec read_cascade(Section s, const std::string& name,
                                      const GliderParameters<double>& nominal, const Actuators& a,
-                                     const ControllerKeys& keys) {
+                                     const ControllerKeys& keys, double sample_time) {
   sim::CascadeSpec c;
   c.name = name;
   const control::Algorithm kind = read_kind(s);
   const auto disc = s.choice("discretisation", control::Discretisation::explicit_euler);
   auto& p = c.params;
   s.read_all(kCascadeKeys, p);
+  if (s.has("outer_sample_time")) {
+    c.outer_sample_time = s.positive("outer_sample_time", 0);
+    if (!sim::outer_decimation(c.outer_sample_time, sample_time))
+      s.fail("outer_sample_time", "must be a whole multiple >= 1 of sample_time (" +
+                                      Section::shortest(sample_time) + " s), got " +
+                                      Section::shortest(c.outer_sample_time) + " s");
+  }
   // Command the mass within 90 % of its rail: it overshoots its filtered reference slightly
   // (a servo drive stops at its setpoint: the whole range).
   p.r_p1_max = a.servo ? a.r_p1_max : sim::kCommandRailFraction * a.r_p1_max;
@@ -230,7 +238,7 @@ inline void read_controllers(Section& top, const toml::table& root, sim::Scenari
     sc.single_loops.push_back(read_controller(std::move(s), n, sc.model, keys));
   });
   const bool has_cascades = read_named(top, root, "cascade", [&](Section s, const auto& n) {
-    sc.cascades.push_back(read_cascade(std::move(s), n, sc.model, act, keys));
+    sc.cascades.push_back(read_cascade(std::move(s), n, sc.model, act, keys, sc.loop.sample_time));
   });
   if (sc.structure == sim::Structure::paper && !has_single_loops)
     top.fail("controllers", "structure = \"paper\" needs [controllers.<name>] tables");

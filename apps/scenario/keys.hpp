@@ -55,6 +55,13 @@ inline constexpr Key<sim::Disturbance> kDisturbanceKeys[] = {
     {"a1", "disturbance.a1", [](auto& d) -> double& { return d.a1; }},
     {"a2", "disturbance.a2", [](auto& d) -> double& { return d.a2; }},
     {"omega", "disturbance.omega", [](auto& d) -> double& { return d.omega; }},
+    {"moment_step", "disturbance.moment_step", [](auto& d) -> double& { return d.moment_step; }},
+    {"moment_step_time", "disturbance.moment_step_time",
+     [](auto& d) -> double& { return d.moment_step_time; }},
+    {"moment_amplitude", "disturbance.moment_amplitude",
+     [](auto& d) -> double& { return d.moment_amplitude; }},
+    {"moment_period", "disturbance.moment_period",
+     [](auto& d) -> double& { return d.moment_period; }, Read::positive},
 };
 
 /// [ocean]: the density (rho_surface ... width: the thermocline's) and its changes.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // [sensors] (seed, estimator, one table per measured quantity) and [disturbance] (the paper's
-// matched disturbance).
+// matched disturbance and the pitch moment).
 
 #include <cmath>
 #include <cstdint>
@@ -42,7 +42,8 @@ inline void read_sensors(Section ss, sim::Scenario& sc) {
   ss.done();
 }
 
-/// [disturbance]: a1, a2, omega.
+/// [disturbance]: a1, a2, omega; the pitch moment's moment_step, moment_step_time,
+/// moment_amplitude, moment_period.
 inline void read_disturbance(Section d, sim::Disturbance& dist) {
   d.read_all(kDisturbanceKeys, dist);
   d.done();

@@ -56,7 +56,8 @@ if(TARGET aug_sim)
   # aug_scenario_run: the simulation compiled once for the apps and these tests
   # (apps/run_scenario.hpp says why).
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp test_scenario_world.cpp test_mission.cpp
-                     test_autopilot_cycle.cpp LIBS aug_scenario_run tomlplusplus::tomlplusplus)
+                     test_autopilot_cycle.cpp test_pitch_moment.cpp LIBS aug_scenario_run
+                     tomlplusplus::tomlplusplus)
   aug_add_catch_test(aug_tests_reliability test_reliability.cpp
                      LIBS aug_scenario_run tomlplusplus::tomlplusplus)
 
@@ -96,6 +97,9 @@ if(TARGET aug_sim)
   aug_add_cli_test(apps_sim_outer_sample_time_not_multiple EXIT 2
     STDERR "--outer-sample-time.*must be a whole multiple"
     COMMAND ${sim} --scenario nominal --outer-sample-time 0.0015 --duration 0.01)
+  aug_add_cli_test(apps_sim_cascade_outer_sample_time_not_multiple EXIT 2
+    STDERR "cascade.lqi.outer_sample_time.*must be a whole multiple.*--sample-time"
+    COMMAND ${sim} --scenario pitch_moment_step --sample-time 0.003 --duration 0.01)
   aug_add_cli_test(apps_sim_unknown_scenario EXIT 2
     STDERR "unknown scenario 'no_such_scenario' \\(known:[^)]* nominal "
     COMMAND ${sim} --scenario no_such_scenario --out ${sim_scratch}/usage)

@@ -3,7 +3,7 @@
 # End-to-end checks of what aug_sim writes: the files, their header and rows, the exit code,
 # determinism, nothing written when the output folder is refused, no leftover *.partial files.
 
-set(header "t,theta,omega2,v1,v3,r_p1,r_p1_dot,m_b,x,z,m_em,alpha,xi,V,theta_ref,m_em_ref,theta_target,w1,u_b,delta1,delta2,s1,s2,z1,z2,s_m,saturated,margin,theta_seen,omega2_seen,v1_seen,v3_seen,r_p1_seen,r_p1_dot_seen,m_b_seen,z_seen,rho,m_df,w_water,z_dot,z_dot_ref,u_water,leg,yo,xi_target,z_target,E_pump,E_drive,E_hotel")
+set(header "t,theta,omega2,v1,v3,r_p1,r_p1_dot,m_b,x,z,m_em,alpha,xi,V,theta_ref,m_em_ref,theta_target,w1,u_b,delta1,delta2,M_d,s1,s2,z1,z2,s_m,saturated,margin,theta_seen,omega2_seen,v1_seen,v3_seen,r_p1_seen,r_p1_dot_seen,m_b_seen,z_seen,rho,m_df,w_water,z_dot,z_dot_ref,u_water,leg,yo,xi_target,z_target,E_pump,E_drive,E_hotel")
 
 function(fail)
   string(JOIN "" msg ${ARGN})

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "../../apps/scenario_file.hpp"
-#include "../support/scratch.hpp"
+#include "edited_scenario.hpp"
 #include "run_scenario.hpp"
 
 namespace {
@@ -33,26 +33,9 @@ aug::sim::RunOutcome fly(aug::sim::Scenario sc, const std::string& name, double 
   return out;
 }
 
-std::string file_text() {
-  std::ifstream in(kFile);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-/// The error reading the shipped file with `from` replaced by `to` ("" when it reads).
+/// The reader's error for the shipped file with `from` replaced by `to` ("" when it reads).
 std::string error_with(const std::string& from, const std::string& to) {
-  std::string text = file_text();
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-  const fs::path p = aug::test::scratch_path("autopilot") / "autopilot_cycle.toml";
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-  try {
-    (void)aug::apps::read_scenario_file(p);
-  } catch (const aug::apps::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
+  return aug::test::error_with(kFile, from, to);
 }
 }  // namespace
 

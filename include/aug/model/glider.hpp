@@ -253,15 +253,20 @@ class GliderModel {
     // One flow() per evaluation: the forces and the kinematics share sin/cos(theta).
     return derivative(t, x, u, water, flow(x, water));
   }
-  /// The same with the state's flow() already computed (fl = flow(x, water)).
+  /// The same with the state's flow() already computed (fl = flow(x, water)); `moment`: an
+  /// external pitch moment [N m, nose up positive] added to the hydrodynamic one (a disturbance).
   State derivative(Scalar /*t*/, const State& x, const Input& u, const WaterVelocity<Scalar>& water,
-                   const Flow<Scalar>& fl) const noexcept {
-    return derivative_from(x, u, fl, body_forces(x, water, fl));
+                   const Flow<Scalar>& fl, Scalar moment = Scalar(0)) const noexcept {
+    BodyForces<Scalar> f = body_forces(x, water, fl);
+    f.Y += moment;
+    return derivative_from(x, u, fl, f);
   }
   /// Still water, the state's flow() already computed (fl = flow(x)).
-  State derivative(Scalar /*t*/, const State& x, const Input& u,
-                   const Flow<Scalar>& fl) const noexcept {
-    return derivative_from(x, u, fl, body_forces(x, fl));
+  State derivative(Scalar /*t*/, const State& x, const Input& u, const Flow<Scalar>& fl,
+                   Scalar moment = Scalar(0)) const noexcept {
+    BodyForces<Scalar> f = body_forces(x, fl);
+    f.Y += moment;
+    return derivative_from(x, u, fl, f);
   }
 
  private:

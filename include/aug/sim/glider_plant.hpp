@@ -52,12 +52,7 @@ struct GliderWorld {
     if (const Status st = sensors.validate(); !st) return st;
     if (const Status st = ocean.validate(); !st) return st;
     if (const Status st = actuators.validate(); !st) return st;
-    if (!std::isfinite(disturbance.a1))
-      return Error{"disturbance.a1", "must be finite", disturbance.a1};
-    if (!std::isfinite(disturbance.a2))
-      return Error{"disturbance.a2", "must be finite", disturbance.a2};
-    if (!std::isfinite(disturbance.omega))
-      return Error{"disturbance.omega", "must be finite", disturbance.omega};
+    if (const Status st = disturbance.validate(); !st) return st;
     return envelope.validate();
   }
 
@@ -118,7 +113,8 @@ class GliderPlant {
         sensors_(world.sensors),
         ocean_active_(world.ocean.active()),
         ocean_moving_(world.ocean.moving()),
-        disturbed_(world.disturbance.a1 != 0.0 || world.disturbance.a2 != 0.0) {}
+        disturbed_(world.disturbance.a1 != 0.0 || world.disturbance.a2 != 0.0),
+        moment_(world.disturbance.has_moment()) {}
 
   /// The sensors' reading of x at this sample (call once per sample, in time order).
   /// v1, v3 are read through the water (a glider's speed comes from its flight model or a
@@ -157,9 +153,10 @@ class GliderPlant {
 
   State derivative(double t, const State& x, const Input& u) const noexcept {
     const Input ud = disturbed_ ? Input(u + world_->disturbance.input(t, x)) : u;
-    if (!ocean_active_) return model_.derivative(t, x, ud, flow(t, x));
+    const double M_d = moment_ ? world_->disturbance.moment(t) : 0.0;
+    if (!ocean_active_) return model_.derivative(t, x, ud, flow(t, x), M_d);
     const WaterVelocity<double> w = water(t, x);
-    return model_at(t, x).derivative(t, x, ud, w, flow(t, x, w));
+    return model_at(t, x).derivative(t, x, ud, w, flow(t, x, w), M_d);
   }
 
   /// GliderModel::flow of x in the water at (t, x). The trace row of each sample and the
@@ -246,6 +243,7 @@ class GliderPlant {
     r.u_b = world_->actuators.servo() ? applied_[input::u_b] : cs.u[input::u_b];
     r.delta1 = d[input::w1];
     r.delta2 = d[input::u_b];
+    r.M_d = moment_ ? world_->disturbance.moment(t) : 0.0;
     r.s1 = cs.s1;
     r.s2 = cs.s2;
     r.z1 = cs.z1;
@@ -272,6 +270,7 @@ class GliderPlant {
   bool ocean_active_ = false;
   bool ocean_moving_ = false;
   bool disturbed_ = false;
+  bool moment_ = false;
 };
 
 /// The glider closed loop from plant parameters and options (builds the GliderPlant).

@@ -401,8 +401,10 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
   }
   const CascadeSpec& spec = detail::find_spec(sc.cascades, name);
   control::CascadeParams<double> params = spec.params;
-  const Result<int> decimation = outer_decimation(sc);  // the outer loop's rate (multi-rate)
-  if (!decimation) throw std::invalid_argument(to_message(decimation.error()));
+  const Result<int> decimation = outer_decimation(sc, &spec);  // the outer loop's rate
+  if (!decimation)
+    throw std::invalid_argument((spec.outer_sample_time > 0 ? "cascade." + name + "." : "") +
+                                to_message(decimation.error()));
   params.outer_decimation = decimation.value();
   if (params.outer_law != control::OuterLaw::super_twisting && sc.loop.mode == Mode::continuous)
     throw std::invalid_argument("cascade." + name +

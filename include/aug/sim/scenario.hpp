@@ -62,6 +62,9 @@ struct CascadeSpec {
   /// buoyancy law = volume: the hysteresis the file gives [kg]; NaN: pump_hysteresis() of the
   /// run's ballast sensor.
   double pump_hysteresis = std::numeric_limits<double>::quiet_NaN();
+  /// This cascade's own outer sample time [s] ([cascade.<name>] outer_sample_time), so laws of
+  /// different cycles fly one world side by side; 0: the scenario's outer_sample_time.
+  double outer_sample_time = 0;
 };
 
 /// The default pitch weight of the outer LQI at sample time T [1/rad^2]: 1e3 T^(5/3) (T in s),
@@ -139,15 +142,26 @@ struct Scenario {
   }
 };
 
-/// The cascade's updates per outer sample, outer_sample_time / sample_time: a whole number >= 1
-/// within 1e-9 relative, else an Error naming outer_sample_time.
-inline Result<int> outer_decimation(const Scenario& sc) noexcept {
-  const double Ts = sc.loop.sample_time;
-  const double To = sc.outer_sample_time > 0 ? sc.outer_sample_time : Ts;
+/// Samples of Ts per outer sample To: a whole number >= 1 within 1e-9 relative, else an Error
+/// naming outer_sample_time.
+inline Result<int> outer_decimation(double To, double Ts) noexcept {
   const double n = std::round(To / Ts);
   if (!(std::isfinite(To) && n >= 1 && n <= 1e9 && std::abs(n * Ts - To) <= 1e-9 * To))
     return Error{"outer_sample_time", "must be a whole multiple >= 1 of sample_time", To};
   return int(n);
+}
+
+/// The outer sample time cascade `spec` flies at [s] (nullptr: the scenario's): its own, else
+/// the scenario's outer_sample_time, else the sample time.
+inline double outer_sample_time(const Scenario& sc, const CascadeSpec* spec = nullptr) noexcept {
+  if (spec && spec->outer_sample_time > 0) return spec->outer_sample_time;
+  return sc.outer_sample_time > 0 ? sc.outer_sample_time : sc.loop.sample_time;
+}
+
+/// The cascade's updates per outer sample (outer_sample_time() / sample_time).
+inline Result<int> outer_decimation(const Scenario& sc,
+                                    const CascadeSpec* spec = nullptr) noexcept {
+  return outer_decimation(outer_sample_time(sc, spec), sc.loop.sample_time);
 }
 
 }  // namespace aug::sim

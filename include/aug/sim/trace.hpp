@@ -22,6 +22,7 @@ struct TraceRow {
   double theta_target = 0;  ///< the pitch of the reference trim, where theta_ref is shaped to [rad]
   double w1 = 0, u_b = 0;   ///< controller commands, held until the next row [m/s^2, kg/s]
   double delta1 = 0, delta2 = 0;  ///< disturbances added to w1, u_b at t [m/s^2, kg/s]
+  double M_d = 0;                 ///< pitch moment disturbance at t [N m]
   double s1 = 0, s2 = 0;          ///< sliding variables [rad/s, kg]
   double z1 = 0, z2 = 0;          ///< super-twisting integrals of the pitch and buoyancy loops
   double s_m = 0;                 ///< inner mass-position surface of the cascade [m/s]
@@ -47,7 +48,7 @@ struct TraceRow {
 template <>
 struct Columns<TraceRow> {
   using R = TraceRow;
-  static constexpr std::array<Column<R>, 49> list{{
+  static constexpr std::array<Column<R>, 50> list{{
       {"t", "s", "time", [](const R& r) { return r.t; }},
       {"theta", "rad", "pitch angle", [](const R& r) { return r.x[state::theta]; }},
       {"omega2", "rad/s", "pitch rate", [](const R& r) { return r.x[state::omega2]; }},
@@ -73,6 +74,8 @@ struct Columns<TraceRow> {
        [](const R& r) { return r.u_b; }},
       {"delta1", "m/s^2", "disturbance added to w1 at t", [](const R& r) { return r.delta1; }},
       {"delta2", "kg/s", "disturbance added to u_b at t", [](const R& r) { return r.delta2; }},
+      {"M_d", "N m", "pitch moment disturbance at t, nose up positive",
+       [](const R& r) { return r.M_d; }},
       {"s1", "rad/s", "pitch sliding variable", [](const R& r) { return r.s1; }},
       {"s2", "kg", "buoyancy sliding variable", [](const R& r) { return r.s2; }},
       {"z1", "rad/s^2 or m/s^2",
