@@ -74,7 +74,8 @@ inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {
   read_envelope(top.section("envelope"), sc.loop.envelope);
   const Actuators act = read_actuators(top.section("actuators"), sc.loop.actuators, file);
   // The EKF predicts with the controller's commands [w1, u_b]; servo drives fly their own
-  // (measured on slocum_autopilot with datasheet noise: 1.3-1.4 deg off, saturated).
+  // (measured on slocum_manoeuvre at the 4 s cycle with datasheet noise: 1.3-1.4 deg off,
+  // saturated).
   if (sc.estimator == sim::Estimator::ekf && act.servo)
     top.section("sensors").fail("estimator",
                                 "\"ekf\" cannot fly with servo drives ([actuators] model = "

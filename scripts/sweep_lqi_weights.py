@@ -5,7 +5,7 @@
 # T; prints the sets that meet the accuracy and stillness bounds, fastest first, and the fastest
 # sets overall.
 # Usage: scripts/sweep_lqi_weights.py [--sim build/apps/aug_sim] [--scenario
-#        data/scenarios/slocum_autopilot.toml] [--T 4] [--error-deg 0.02] [--travel-mm-min 1]
+#        data/scenarios/slocum_manoeuvre.toml] [--T 4] [--error-deg 0.02] [--travel-mm-min 1]
 import argparse
 import csv
 import itertools
@@ -18,7 +18,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument("--sim", default="build/apps/aug_sim")
-ap.add_argument("--scenario", default="data/scenarios/slocum_autopilot.toml")
+ap.add_argument("--scenario", default="data/scenarios/slocum_manoeuvre.toml")
 ap.add_argument("--T", default="4", help="outer sample time [s]")
 ap.add_argument("--error-deg", type=float, default=0.02, help="final-10-s pitch error bound [deg]")
 ap.add_argument("--travel-mm-min", type=float, default=1.0,

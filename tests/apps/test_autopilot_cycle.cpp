@@ -22,7 +22,9 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 /// The run, and the mass travel per minute over its last 60 s [m/min].
 aug::sim::RunOutcome fly(aug::sim::Scenario sc, const std::string& name, double T,
                          double* late_travel = nullptr) {
-  sc.outer_sample_time = T;
+  sc.outer_sample_time = T;  // every cascade's, as aug_sim --outer-sample-time
+  for (auto& c : sc.cascades)
+    c.outer_sample_time = 0;
   double travel = 0, last = std::nan("");
   const double from = sc.loop.duration - 60;
   const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
@@ -87,11 +89,11 @@ TEST_CASE("autopilot cycle: the 4 Hz super-twisting gains do not settle at 1 s",
 }
 
 TEST_CASE("autopilot cycle: Slocum-like servo drives at a 4 s cycle", "[apps][autopilot]") {
-  // slocum_autopilot.toml: 2.54 mm/s battery over +-25 mm with a 1 mm deadband, on/off pump.
+  // slocum_manoeuvre.toml: 2.54 mm/s battery over +-25 mm with a 1 mm deadband, on/off pump.
   // The LQI designed for the cycle sends its command to the drive as its setpoint and keeps it
   // within reach: measured 52.98 s, 0.0025 deg, 0.89 mm/min after settling.
   const aug::sim::Scenario sc = aug::apps::read_scenario_file(
-      fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "slocum_autopilot.toml");
+      fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "slocum_manoeuvre.toml");
   const auto lqi = fly(sc, "lqi", 4.0);
   CHECK(lqi.result.status == aug::sim::RunStatus::ok);
   CHECK(lqi.metrics.theta_settling_time <= 55.0);
@@ -193,7 +195,7 @@ TEST_CASE("margin warning: a loop near its actuator's limit while in spec ends l
 }
 
 TEST_CASE("the EKF with servo drives is refused, naming the key", "[apps][autopilot]") {
-  std::ifstream in(fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "slocum_autopilot.toml");
+  std::ifstream in(fs::path(AUG_SOURCE_DIR) / "data" / "scenarios" / "slocum_manoeuvre.toml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text += "\n[sensors]\nestimator = \"ekf\"\n";
   const fs::path p = aug::test::scratch_path("autopilot") / "slocum_ekf.toml";

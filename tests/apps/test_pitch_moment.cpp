@@ -116,6 +116,6 @@ TEST_CASE("a cascade's own outer_sample_time: laws of different cycles in one fi
   CHECK(own.metrics.iae_theta == same.metrics.iae_theta);
   // A value that is not a whole multiple of sample_time is refused, naming the cascade's key.
   const std::string bad = aug::test::error_with(f, "outer_law = \"lqi\"\nouter_sample_time = 1.0",
-                                     "outer_law = \"lqi\"\nouter_sample_time = 0.0015");
+                                                "outer_law = \"lqi\"\nouter_sample_time = 0.0015");
   CHECK_THAT(bad, Catch::Contains("cascade.lqi") && Catch::Contains("outer_sample_time"));
 }

@@ -97,18 +97,23 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
     REQUIRE_FALSE((sc.single_loops.empty() && sc.cascades.empty()));
     sc.loop.duration = 0.2;
     REQUIRE(sc.loop.validate().ok());
-    const long expected = std::lround(0.2 / sc.loop.sample_time) + 1;
     const auto integrators = {aug::sim::Integrator::rk4, aug::sim::Integrator::cvode};
-    // The structure that flies (the cascade): completes the 0.2 s.
+    // The structure that flies (the cascade): completes 0.2 s past its first outer cycle (a
+    // shaped reference starts at the initial pitch: the outer law acts from its second sample).
     for (const auto& spec : sc.cascades) {
       INFO("cascade " << spec.name);
+      aug::sim::Scenario one = sc;
+      const double To = aug::sim::outer_sample_time(sc, &spec);
+      const double duration = To > sc.loop.sample_time ? To + 0.2 : 0.2;
+      one.loop.duration = duration;
+      const long expected = std::lround(duration / sc.loop.sample_time) + 1;
       for (auto integ : integrators) {
         std::vector<aug::sim::TraceRow> rows;
-        const auto res = run(sc, spec.name, integ, aug::sim::Structure::cascade, rows);
+        const auto res = run(one, spec.name, integ, aug::sim::Structure::cascade, rows);
         INFO("reason: " << res.reason);
         CHECK(completed(res.status));
         CHECK(res.samples == expected);
-        CHECK(rows.back().t == Approx(0.2).margin(1e-12));
+        CHECK(rows.back().t == Approx(duration).margin(1e-9));
         // It flew: the pitch started moving towards the climb reference (a held glide holds),
         // or the mass moved (the LQI at 1 ms first nudges it forward, pitching down).
         if (sc.reference.glide_angle > sc.initial.glide_angle)
@@ -130,7 +135,7 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
         CHECK(res.samples == long(rows.size()));
         CHECK(rows.back().t == res.t_end);
         CHECK(res.t_end > 0.1);
-        if (completed(res.status)) CHECK(res.samples == expected);
+        if (completed(res.status)) CHECK(res.samples == std::lround(0.2 / sc.loop.sample_time) + 1);
       }
     }
   }
