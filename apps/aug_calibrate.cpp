@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/prescribed_flight.hpp"
+#include "aug/world/prescribed_flight.hpp"
 #include "calibration.hpp"
 #if AUG_CALIBRATE_WITH_CVODE
 #include "aug/sim/cvode_stepper.hpp"

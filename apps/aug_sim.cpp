@@ -14,8 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "aug/sim/names.hpp"
-#include "aug/sim/run.hpp"
+#include "aug/scenario/names.hpp"
+#include "aug/scenario/run.hpp"
 #include "aug/version.hpp"
 #include "aug_sim_cli.hpp"
 #include "cli_parse.hpp"

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "aug/core/error_message.hpp"
-#include "aug/sim/names.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/names.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "aug/version.hpp"
 #include "cli_parse.hpp"
 #include "csv_writer.hpp"
@@ -38,7 +38,7 @@ struct SimOptions {
 };
 
 namespace sim_cli_detail {
-/// CLI11 validator accepting exactly the names of E (aug/sim/names.hpp).
+/// CLI11 validator accepting exactly the names of E (aug/scenario/names.hpp).
 template <class E>
 CLI::IsMember names_of() {
   std::vector<std::string> names;

@@ -13,7 +13,7 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
-#include "aug/sim/prescribed_flight.hpp"
+#include "aug/world/prescribed_flight.hpp"
 #include "field_record.hpp"
 
 namespace aug::apps::calibration {

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/columns.hpp"
+#include "aug/record/columns.hpp"
 #include "signal_cleanup.hpp"
 
 namespace aug::apps {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 #include "csv_writer.hpp"
 #include "run_scenario.hpp"
 #include "uncertainty.hpp"

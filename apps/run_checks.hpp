@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/columns.hpp"
-#include "aug/sim/scenario.hpp"
-#include "aug/sim/trace.hpp"
+#include "aug/record/columns.hpp"
+#include "aug/record/trace.hpp"
+#include "aug/scenario/scenario.hpp"
 
 namespace aug::apps {
 

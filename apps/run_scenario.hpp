@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 
 namespace aug::apps {
 

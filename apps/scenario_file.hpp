@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "scenario/actuators.hpp"
 #include "scenario/controllers.hpp"
 #include "scenario/energy.hpp"

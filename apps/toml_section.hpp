@@ -17,7 +17,7 @@
 
 #include "aug/core/error_message.hpp"
 #include "aug/core/result.hpp"
-#include "aug/sim/names.hpp"
+#include "aug/scenario/names.hpp"
 
 namespace aug::apps {
 
@@ -132,7 +132,7 @@ class Section {
     return n->value<std::string>().value();
   }
 
-  /// One of the names of enumeration E (aug/sim/names.hpp); absent: `fallback`.
+  /// One of the names of enumeration E (aug/scenario/names.hpp); absent: `fallback`.
   template <class E>
   E choice(const char* key, E fallback) {
     const toml::node* n = table_.get(key);

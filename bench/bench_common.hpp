@@ -12,7 +12,7 @@
 #include "aug/control/paper_gains.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/model/trim.hpp"
-#include "aug/sim/glider_plant.hpp"
+#include "aug/world/glider_plant.hpp"
 
 namespace aug_bench {
 

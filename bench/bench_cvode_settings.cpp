@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 #include "scenario_file.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 #include "csv_writer.hpp"
 #include "scenario_file.hpp"
 

@@ -24,7 +24,7 @@
 #include "aug/model/flow_anchor.hpp"
 #include "aug/model/glider.hpp"
 #include "aug/model/pitch_sensitivity.hpp"
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 #include "scenario_file.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 
 #include "../toml_section.hpp"
 #include "aug/model/actuator_reach.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 
 namespace aug::apps::scenario {

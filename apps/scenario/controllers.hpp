@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 
 namespace aug::apps::scenario {

@@ -3,7 +3,7 @@
 // [energy]: the consumers' parameters (docs/scenarios.md; defaults: typical values).
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 
 namespace aug::apps::scenario {

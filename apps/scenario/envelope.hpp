@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// [envelope]: the flight envelope a run must stay inside (aug/sim/envelope.hpp).
+// [envelope]: the flight envelope a run must stay inside (aug/world/envelope.hpp).
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 
 namespace aug::apps::scenario {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 
 namespace aug::apps::scenario {

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 
 namespace aug::apps::scenario {
 
@@ -19,7 +19,7 @@ struct Actuators {
   double r_p1_max = 0.1, r_p1_dot_max = 0.05, w1_max = 4.0, u_b_max = 0.025;
   double m_b_min = 0.0, m_b_max = 2.0;
   double saturation_time = 5.0;  ///< [s] at a limit before the run is flagged saturated
-  bool servo = false;            ///< model = "servo": the drives of aug/sim/actuators.hpp
+  bool servo = false;            ///< model = "servo": the drives of aug/world/actuators.hpp
 };
 
 // clang-format off

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 
 namespace aug::apps::scenario {

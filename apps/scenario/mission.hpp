@@ -7,7 +7,7 @@
 
 #include "../toml_section.hpp"
 #include "actuators.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 
 namespace aug::apps::scenario {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 #include "sensors.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 
 namespace aug::apps::scenario {
 

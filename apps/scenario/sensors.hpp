@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "../toml_section.hpp"
-#include "aug/sim/scenario.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "keys.hpp"
 
 namespace aug::apps::scenario {

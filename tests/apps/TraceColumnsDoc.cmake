@@ -28,7 +28,7 @@ string(STRIP "${block}" block)
 if(NOT block STREQUAL code)
   message(FATAL_ERROR
           "${DOC}: the trace-columns table differs from `aug_sim --list-columns` (the columns "
-          "declared in include/aug/sim/trace.hpp, Columns<TraceRow>::list).\n"
+          "declared in include/aug/record/trace.hpp, Columns<TraceRow>::list).\n"
           "Fix: run `bash scripts/results.sh` (it rewrites the block from "
           "./build/apps/aug_sim --list-columns); edit names, units and meanings in trace.hpp, "
           "not in the docs.\n"

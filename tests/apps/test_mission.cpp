@@ -14,7 +14,7 @@
 
 #include "../../apps/scenario_file.hpp"
 #include "../support/scratch.hpp"
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
 
 namespace {

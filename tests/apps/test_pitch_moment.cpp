@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The pitch-moment disturbance ([disturbance] moment_*, sim/disturbance.hpp): it enters the pitch
+// The pitch-moment disturbance ([disturbance] moment_*, world/disturbance.hpp): it enters the pitch
 // equation where the outer loop sees it, so a law with integral action holds the pitch by moving
 // the mass M_d / (m_p g cos theta) forward; the trace records M_d(t); bad keys are named.
 #include <catch2/catch.hpp>

@@ -20,7 +20,7 @@
 #include "../../apps/csv_writer.hpp"
 #include "../../apps/scenario_file.hpp"
 #include "../support/scratch.hpp"
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
 
 namespace {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "../support/scratch.hpp"
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
 
 namespace {
@@ -547,10 +547,15 @@ TEST_CASE("sensors and the EKF in the loop: datasheet noise, v1 and v3 not measu
                                            r.x[aug::state::v3] - r.x_seen[aug::state::v3]));
       theta.push_back(r.x_seen[aug::state::theta]);
     });
-    CHECK(out.result.status == RunStatus::ok);
-    CHECK(out.metrics.theta_sse <= 0.1 * kDeg);
+    if (name == "pilot") {
+      // The operators' law at its 4 s cycle has not settled in the file's 60 s: flagged.
+      CHECK(out.result.status == RunStatus::off_target);
+    } else {
+      CHECK(out.result.status == RunStatus::ok);
+      CHECK(out.metrics.theta_sse <= 0.1 * kDeg);
+      CHECK(std::isfinite(out.metrics.mass_travel_rate));
+    }
     CHECK(worst <= 0.01);  // EKF speed error after 10 s [m/s]
-    CHECK(std::isfinite(out.metrics.mass_travel_rate));
     // The same seed gives the same run, bit for bit.
     std::size_t k = 0;
     bool same = true;

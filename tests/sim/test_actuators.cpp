@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The servo actuators of the plant (aug/sim/actuators.hpp): drive speed, deadband, backlash,
+// The servo actuators of the plant (aug/world/actuators.hpp): drive speed, deadband, backlash,
 // pump on/off, rate vs depth, tank range.
-#include "aug/sim/actuators.hpp"
+#include "aug/world/actuators.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "aug/model/trim.hpp"
-#include "aug/sim/glider_plant.hpp"
+#include "aug/world/glider_plant.hpp"
 
 namespace {
 using aug::sim::ActuatorModel;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "aug/sim/glider_plant.hpp"
+#include "aug/world/glider_plant.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The energy bookkeeping (aug/sim/energy.hpp) against hand calculations.
+// The energy bookkeeping (aug/mission/energy.hpp) against hand calculations.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 
-#include "aug/sim/energy.hpp"
+#include "aug/mission/energy.hpp"
 
 using aug::sim::EnergyAccumulator;
 using aug::sim::EnergyModel;

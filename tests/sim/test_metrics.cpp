@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "aug/sim/metrics.hpp"
+#include "aug/record/metrics.hpp"
 
 #include <catch2/catch.hpp>
 

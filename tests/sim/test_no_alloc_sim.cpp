@@ -14,8 +14,8 @@
 #include "aug/control/cascade_presets.hpp"
 #include "aug/control/paper_gains.hpp"
 #include "aug/model/trim.hpp"
-#include "aug/sim/glider_plant.hpp"
-#include "aug/sim/run.hpp"
+#include "aug/scenario/run.hpp"
+#include "aug/world/glider_plant.hpp"
 
 #include "../support/allocation_counter.hpp"
 

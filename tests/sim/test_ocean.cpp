@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "aug/sim/ocean.hpp"
+#include "aug/world/ocean.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "aug/model/trim.hpp"
-#include "aug/sim/glider_plant.hpp"
 #include "aug/sim/rk4.hpp"
+#include "aug/world/glider_plant.hpp"
 
 namespace {
 using aug::GliderParameters;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "aug/sim/prescribed_flight.hpp"
+#include "aug/world/prescribed_flight.hpp"
 
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "aug/sim/sensors.hpp"
+#include "aug/world/sensors.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// A mission's whole-run metrics (aug/sim/yo_log.hpp YoLog::apply_to, metrics.hpp): the worst leg,
-// the sums over every yo, never the last leg's alone; the single-manoeuvre metrics become NaN.
+// A mission's whole-run metrics (aug/mission/yo_log.hpp YoLog::apply_to, metrics.hpp): the worst
+// leg, the sums over every yo, never the last leg's alone; the single-manoeuvre metrics become NaN.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
-#include "aug/sim/metrics.hpp"
-#include "aug/sim/yo_log.hpp"
+#include "aug/mission/yo_log.hpp"
+#include "aug/record/metrics.hpp"
 
 namespace {
 namespace state = aug::state;

@@ -16,7 +16,7 @@ struct ControlSample {
   Scalar z1{}, z2{};  ///< super-twisting integrals of the pitch and buoyancy loops
   Scalar s_m{};       ///< the cascade's inner mass-position surface [m/s] (0 in the paper's law)
   /// The mass position the structure asks of the drive [m], a servo drive's setpoint
-  /// (aug/sim/actuators.hpp): the cascade's filtered reference r_ref, or with a sampled outer
+  /// (aug/world/actuators.hpp): the cascade's filtered reference r_ref, or with a sampled outer
   /// law (lqi, sliding, pilot) its command r_c; 0 in the paper's law (none).
   Scalar r_p1_ref{};
   /// An actuator (mass command at the rail, w1, pump rate or tank) has been at its limit longer

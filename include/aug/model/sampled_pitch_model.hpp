@@ -8,7 +8,7 @@
 //    the mass follow r_c as r_p1_ddot = omega_f^2 (r_c - r_p1) - 2 zeta omega_f r_p1_dot
 //    (aug/control/command_filter.hpp; the inner loop tracks the filter's state, taken as exact).
 //    States [theta, omega2, v1, v3, r_p1, r_p1_dot].
-//  - MassModel::held (servo drives): a position servo (aug/sim/actuators.hpp) takes the mass to
+//  - MassModel::held (servo drives): a position servo (aug/world/actuators.hpp) takes the mass to
 //    r_c far faster than the pitch answers at these rates, so r_p1 = r_c is the input itself.
 //    States [theta, omega2, v1, v3].
 // Both get the integral of the pitch error, q[k+1] = q[k] + T (theta[k] - theta_d), as the last

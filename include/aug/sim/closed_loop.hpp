@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The closed loop: a control structure flying a simulated plant, for any plant that models the
-// concept below (the glider's is aug/sim/glider_plant.hpp; tests fly a pendulum through the same
+// concept below (the glider's is aug/world/glider_plant.hpp; tests fly a pendulum through the same
 // loop).
 //  - sampled:    the controller runs every Ts with zero-order hold; the plant is advanced between
 //                samples by a plant integrator (RK4 substeps or CVODE), which never sees sign().

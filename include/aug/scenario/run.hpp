@@ -17,15 +17,15 @@
 #include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/core/error_message.hpp"
 #include "aug/estimation/estimated_controller.hpp"
+#include "aug/mission/energy.hpp"
+#include "aug/mission/mission.hpp"
+#include "aug/mission/yo_log.hpp"
 #include "aug/model/trim.hpp"
+#include "aug/record/metrics.hpp"
+#include "aug/scenario/names.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "aug/sim/cvode_plant_integrator.hpp"
-#include "aug/sim/energy.hpp"
-#include "aug/sim/glider_plant.hpp"
-#include "aug/sim/metrics.hpp"
-#include "aug/sim/mission.hpp"
-#include "aug/sim/names.hpp"
-#include "aug/sim/scenario.hpp"
-#include "aug/sim/yo_log.hpp"
+#include "aug/world/glider_plant.hpp"
 
 namespace aug::sim {
 
@@ -230,7 +230,7 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
 /// The references of a run: the reference trim from t = 0, its pitch shaped from the initial
 /// trim's (aug/control/pitch_reference_shaper.hpp) unless the scenario asks for the step.
 /// A mission's references: the legs' trims of the model, the pitch shaped at each switch unless
-/// the scenario asks for steps (aug/sim/mission.hpp).
+/// the scenario asks for steps (aug/mission/mission.hpp).
 template <class Loop, class Record>
 RunOutcome fly_mission(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, Record& record) {
   const Manoeuvre m = manoeuvre(sc);

@@ -13,9 +13,9 @@
 
 #include "aug/control/pitch_controller.hpp"
 #include "aug/control/super_twisting_algorithm.hpp"
+#include "aug/scenario/scenario.hpp"
 #include "aug/sim/closed_loop.hpp"
 #include "aug/sim/cvode_options.hpp"
-#include "aug/sim/scenario.hpp"
 
 namespace aug::sim {
 

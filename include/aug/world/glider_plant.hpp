@@ -13,13 +13,13 @@
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/model/flow_anchor.hpp"
 #include "aug/model/glider.hpp"
-#include "aug/sim/actuators.hpp"
+#include "aug/record/trace.hpp"
 #include "aug/sim/closed_loop.hpp"
-#include "aug/sim/disturbance.hpp"
-#include "aug/sim/envelope.hpp"
-#include "aug/sim/ocean.hpp"
-#include "aug/sim/sensors.hpp"
-#include "aug/sim/trace.hpp"
+#include "aug/world/actuators.hpp"
+#include "aug/world/disturbance.hpp"
+#include "aug/world/envelope.hpp"
+#include "aug/world/ocean.hpp"
+#include "aug/world/sensors.hpp"
 
 namespace aug::sim {
 
@@ -128,7 +128,7 @@ class GliderPlant {
   const GliderModel<double>& model() const noexcept { return model_; }
 
   /// The input the actuators apply over the sample [t, t + dt] for the controller's sample cs
-  /// (aug/sim/actuators.hpp): ideal, cs.u; servo, the drives' motion toward the structure's
+  /// (aug/world/actuators.hpp): ideal, cs.u; servo, the drives' motion toward the structure's
   /// setpoints (the filtered mass reference, the ballast reference). Once per sample, in order.
   template <class Sample>
   Input actuate(double /*t*/, double dt, const State& x, const Reference& ref, const Sample& cs) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Named columns of any row type: `Columns<Row>::list` (name, unit, meaning, accessor) is what a
-// recorder writes (apps/csv_writer.hpp), for the glider's TraceRow (aug/sim/trace.hpp) or any
+// recorder writes (apps/csv_writer.hpp), for the glider's TraceRow (aug/record/trace.hpp) or any
 // other plant's row. Plant-independent.
 
 namespace aug::sim {

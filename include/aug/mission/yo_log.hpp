@@ -10,10 +10,10 @@
 #include <limits>
 #include <vector>
 
-#include "aug/sim/columns.hpp"
-#include "aug/sim/metrics.hpp"
-#include "aug/sim/mission.hpp"
-#include "aug/sim/trace.hpp"
+#include "aug/mission/mission.hpp"
+#include "aug/record/columns.hpp"
+#include "aug/record/metrics.hpp"
+#include "aug/record/trace.hpp"
 
 namespace aug::sim {
 

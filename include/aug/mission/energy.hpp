@@ -22,7 +22,7 @@
 #include <cmath>
 
 #include "aug/core/result.hpp"
-#include "aug/sim/trace.hpp"
+#include "aug/record/trace.hpp"
 
 namespace aug::sim {
 

@@ -12,11 +12,11 @@
 #include "aug/control/pitch_reference_shaper.hpp"
 #include "aug/control/single_loop_controller.hpp"
 #include "aug/control/vertical_speed_guidance.hpp"
+#include "aug/mission/energy.hpp"
+#include "aug/mission/mission.hpp"
 #include "aug/model/trim.hpp"
 #include "aug/sim/cvode_options.hpp"
-#include "aug/sim/energy.hpp"
-#include "aug/sim/glider_plant.hpp"
-#include "aug/sim/mission.hpp"
+#include "aug/world/glider_plant.hpp"
 
 namespace aug::sim {
 

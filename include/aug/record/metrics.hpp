@@ -12,7 +12,7 @@
 #include <limits>
 #include <vector>
 
-#include "aug/sim/trace.hpp"
+#include "aug/record/trace.hpp"
 
 namespace aug::sim {
 

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "aug/model/state.hpp"
-#include "aug/sim/columns.hpp"
+#include "aug/record/columns.hpp"
 
 namespace aug::sim {
 
@@ -28,7 +28,7 @@ struct TraceRow {
   double s_m = 0;                 ///< inner mass-position surface of the cascade [m/s]
   double saturated = 0;           ///< 1 once an actuator sat at its limit too long, else 0
   double margin = 0;              ///< authority the inner and buoyancy loops use (cascade)
-  // The ocean (aug/sim/ocean.hpp) and the vertical speed.
+  // The ocean (aug/world/ocean.hpp) and the vertical speed.
   double rho = 1025;   ///< water density at the hull [kg/m^3]
   double m_df = 0;     ///< displaced-fluid mass the plant sees [kg]
   double w_water = 0;  ///< vertical water velocity at the hull, down positive [m/s]
@@ -36,12 +36,12 @@ struct TraceRow {
   double z_dot_ref = std::numeric_limits<double>::quiet_NaN();  ///< guidance command, or the trim's
                                                                 ///< depth rate [m/s]
   double u_water = 0;  ///< horizontal water velocity (current + waves) at the hull [m/s]
-  // The mission (aug/sim/mission.hpp); a single manoeuvre is one leg of yo 0.
+  // The mission (aug/mission/mission.hpp); a single manoeuvre is one leg of yo 0.
   double leg = 0;        ///< 0 dive, 1 climb, 2 surfacing
   double yo = 0;         ///< yo number (1-based; 0 without a mission)
   double xi_target = 0;  ///< the leg's glide angle reference [rad]
   double z_target = 0;   ///< depth where the leg inflects [m] (0 without a mission)
-  // Energy drawn since t = 0 (aug/sim/energy.hpp) [J].
+  // Energy drawn since t = 0 (aug/mission/energy.hpp) [J].
   double E_pump = 0, E_drive = 0, E_hotel = 0;
 };
 
