@@ -5,6 +5,7 @@
 # Usage: scripts/results.sh (after scripts/run.sh built)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/python.sh
 sim=./build/apps/aug_sim
 [ -x "$sim" ] || { echo "results.sh: build first (bash scripts/run.sh)" >&2; exit 1; }
 calibrate=./build/apps/aug_calibrate
@@ -12,7 +13,7 @@ calibrate=./build/apps/aug_calibrate
 # docs/aug_sim.md's table of trace columns, generated from the code (sim::Columns<TraceRow>);
 # the ctest docs_trace_columns checks that the two agree.
 columns=$("$sim" --list-columns)
-/usr/bin/python3 - "$columns" <<'PY'
+"$PY" - "$columns" <<'PY'
 import sys
 p = "docs/aug_sim.md"
 s = open(p).read()
@@ -43,7 +44,7 @@ bash scripts/robustness.sh "$tmp/robustness.md" --figures figures/robustness >/d
 "$sim" "${paper[@]}" --pitch-reference step --continue-past-envelope \
   --out "$tmp/paper-continued" >/dev/null || true
 table() {  # metrics.csv -> markdown, angles in degrees
-  /usr/bin/python3 - "$1" <<'PY'
+  "$PY" - "$1" <<'PY'
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 deg = 180 / math.pi
@@ -61,7 +62,7 @@ for r in rows:
 PY
 }
 mission_table() {  # yos.csv -> one row per (scenario, controller): the mission's totals
-  /usr/bin/python3 - "$1" "$2" <<'PY'
+  "$PY" - "$1" "$2" <<'PY'
 import csv, math, sys
 yos = list(csv.DictReader(open(sys.argv[1])))
 status = {(r["scenario"], r["controller"]): r["status"] for r in csv.DictReader(open(sys.argv[2]))}
@@ -116,7 +117,7 @@ for r in metrics:
 PY
 }
 comparison() {  # the paper's claims next to the measured numbers, one sentence per row
-  /usr/bin/python3 - "$@" <<'PY'
+  "$PY" - "$@" <<'PY'
 import csv, math, sys
 deg = 180 / math.pi
 def rows(p): return {(r["scenario"], r["controller"]): r for r in csv.DictReader(open(p))}
@@ -153,7 +154,7 @@ for sc in ("disturbance", "nominal"):
 PY
 }
 vehicles() {  # Graver's glider beside the field-calibrated Slocum, same manoeuvre
-  /usr/bin/python3 - "$1" <<'PY'
+  "$PY" - "$1" <<'PY'
 import csv, math, sys
 rows = {(r["scenario"], r["controller"]): r for r in csv.DictReader(open(sys.argv[1]))}
 def f(v, scale=1.0, fmt="{:.3g}"):
@@ -248,7 +249,7 @@ PY
   echo "drag, hull volume and compressibility fitted to the vertical speed on the first half of the Comet"
   echo "record, scored on the second half against the pressure's depth rate (w) and the ADCP (U)."
   echo
-  /usr/bin/python3 tools/field_validation.py "$calibrate" --figures docs/figures/field --markdown
+  "$PY" tools/field_validation.py "$calibrate" --figures docs/figures/field --markdown
   echo
   echo "The calibrated Slocum (\`slocum_comet\`, 0.29 m/s) and Graver's glider (\`nominal\`, 0.3 m/s) flying the"
   echo "same -25 -> +25 deg manoeuvre with the cascade (RK4):"
@@ -302,22 +303,22 @@ for s in cascade paper paper-continued; do
   rm -rf "docs/figures/$s"
   src="$tmp/$s-rk4"
   [ "$s" = paper-continued ] && src="$tmp/paper-continued"
-  /usr/bin/python3 tools/plot_traces.py "$src" --out "docs/figures/$s" >/dev/null
+  "$PY" tools/plot_traces.py "$src" --out "docs/figures/$s" >/dev/null
   # keep the three figures the results page shows
   find "docs/figures/$s" -name '*.png' ! -name '*_pitch_buoyancy.png' ! -name '*_sliding.png' \
     ! -name '*_internal.png' -delete
 done
 rm -rf docs/figures/mission
-/usr/bin/python3 tools/plot_mission.py "$tmp/mission" --out docs/figures/mission >/dev/null
+"$PY" tools/plot_mission.py "$tmp/mission" --out docs/figures/mission >/dev/null
 rm -rf docs/figures/slocum
-/usr/bin/python3 tools/plot_traces.py "$tmp/slocum" --scenario slocum_manoeuvre --pilot-units \
+"$PY" tools/plot_traces.py "$tmp/slocum" --scenario slocum_manoeuvre --pilot-units \
   --out docs/figures/slocum >/dev/null
 find docs/figures/slocum -name '*.png' ! -name '*_pitch_buoyancy.png' ! -name '*_internal.png' \
   ! -name '*_glide_path.png' -delete
 # The EKF's speed error in the estimator-in-the-loop study (the true state against what the
 # control law used).
 mkdir -p docs/figures/estimation
-/usr/bin/python3 - "$tmp/cascade-rk4" docs/figures/estimation/ekf_speed_error.png <<'PY'
+"$PY" - "$tmp/cascade-rk4" docs/figures/estimation/ekf_speed_error.png <<'PY'
 import csv, math, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -344,7 +345,7 @@ fig.savefig(sys.argv[2], dpi=110)
 PY
 # The README's summary: the six rows that tell the story (both structures, RK4), between its
 # results markers; docs/results.md has every row.
-summary=$(/usr/bin/python3 - "$tmp/cascade-rk4/metrics.csv" "$tmp/paper-rk4/metrics.csv" <<'PY'
+summary=$("$PY" - "$tmp/cascade-rk4/metrics.csv" "$tmp/paper-rk4/metrics.csv" <<'PY'
 import csv, math, sys
 deg = 180 / math.pi
 def f(v, scale=1.0, fmt="{:.3g}"):
@@ -367,7 +368,7 @@ for key in story:
               f"{f(r['m_em_settling_time'], fmt='{:.2f}')} | {f(r['s1_band'])} |")
 PY
 )
-/usr/bin/python3 - "$summary" <<'PY'
+"$PY" - "$summary" <<'PY'
 import re, sys
 p = "README.md"
 s = open(p).read()

@@ -5,6 +5,7 @@
 # Usage: scripts/results_actuators.sh AUG_SIM OUTDIR   (traces into OUTDIR, Markdown to stdout)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/python.sh
 sim=$1
 out=$2
 mkdir -p "$out"
@@ -16,7 +17,7 @@ sed -e 's/^model = "servo" .*/model = "ideal"/' -e '/^mass_deadband\|^mass_backl
 "$sim" --scenario nominal --scenario "$ideal" --scenario slocum_manoeuvre \
   --scenario slocum_manoeuvre_deep_pump --scenario slocum_density_ramp --thin 100 \
   --out "$out" >/dev/null || true
-/usr/bin/python3 - "$out/metrics.csv" <<'PY'
+"$PY" - "$out/metrics.csv" <<'PY'
 import csv, math, sys
 deg = 180 / math.pi
 def f(v, scale=1.0, fmt="{:.3g}"):

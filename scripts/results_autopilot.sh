@@ -9,6 +9,7 @@
 # stdout; also written between the autopilot markers of docs/autopilot-rate.md and README.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/python.sh
 sim=$1
 out=$2
 for T in 0.25 1 4; do
@@ -29,7 +30,7 @@ for seed in 1 2 3 4 5; do
     done
   done
 done
-/usr/bin/python3 - "$out" <<'PY'
+"$PY" - "$out" <<'PY'
 import csv, math, os, sys
 deg = 180 / math.pi
 out = sys.argv[1]

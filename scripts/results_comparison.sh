@@ -10,11 +10,12 @@
 # Markdown to stdout). About a minute on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/python.sh
 sim=$1
 work=$2
 figures=$3
 mkdir -p "$work" "docs/$figures"
-"${PYTHON:-/usr/bin/python3}" - "$sim" "$work" "$figures" <<'PY'
+"$PY" - "$sim" "$work" "$figures" <<'PY'
 import csv, math, os, re, subprocess, sys
 import matplotlib
 matplotlib.use("Agg")

@@ -9,6 +9,7 @@
 # About 2-3 minutes on 2 cores with the defaults (200 held-out draws, 60 evaluations each).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/python.sh
 out=$1
 shift
 draws=200
@@ -36,7 +37,7 @@ controllers=(stw vgstw vgsta)
 # four shared gains and the algorithm's own outer and inner gains (x0.25 .. x4 of the file's,
 # log-scaled); aug_tune's own held-out evaluation is aug_mc's below (the same draws): skipped.
 for c in "${controllers[@]}"; do
-  /usr/bin/python3 - "$file" "$c" > "$work/robustness_$c.toml" <<'PY'
+  "$PY" - "$file" "$c" > "$work/robustness_$c.toml" <<'PY'
 import re, sys, tomllib
 path, c = sys.argv[1:3]
 text = open(path).read()
@@ -60,10 +61,10 @@ for c in "${controllers[@]}"; do
 done
 if [ -n "$figures" ]; then
   rm -rf "docs/$figures"
-  /usr/bin/python3 tools/plot_mc.py "$work/shipped" --out "docs/$figures" \
+  "$PY" tools/plot_mc.py "$work/shipped" --out "docs/$figures" \
     --metrics theta_settling_time >/dev/null
 fi
-/usr/bin/python3 - "$work" "$draws" "$seed" "$evaluations" "${controllers[@]}" > "$out" <<'PY'
+"$PY" - "$work" "$draws" "$seed" "$evaluations" "${controllers[@]}" > "$out" <<'PY'
 import csv, os, re, sys
 work, draws, seed, evaluations = sys.argv[1:5]
 controllers = sys.argv[5:]

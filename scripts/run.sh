@@ -9,6 +9,7 @@ cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 
 bash scripts/install-deps.sh --plots
+. scripts/python.sh  # after the packages: it checks for matplotlib
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs" --target aug_sim aug_trim
 
@@ -27,7 +28,7 @@ elif [ "$rc" -ne 0 ]; then
   exit "$rc"
 fi
 
-/usr/bin/python3 tools/plot_traces.py out >/dev/null
-/usr/bin/python3 tools/plot_traces.py out/paper >/dev/null
+"$PY" tools/plot_traces.py out >/dev/null
+"$PY" tools/plot_traces.py out/paper >/dev/null
 echo "traces: out/*.csv, out/paper/*.csv; metrics: out/metrics.csv, out/paper/metrics.csv"
 echo "figures: out/figures/, out/paper/figures/"

@@ -25,6 +25,7 @@
 #include <complex>
 #include <limits>
 
+#include "aug/control/held_sample.hpp"
 #include "aug/control/holding_law.hpp"
 #include "aug/control/lqi_pitch_controller.hpp"
 
@@ -264,7 +265,7 @@ class DiscreteSlidingPitchController {
   [[nodiscard]] DiscreteSlidingSample<Scalar> update(const State& x,
                                                      const PitchReference<Scalar>& ref) noexcept {
     using std::sqrt;
-    if (!detail::pitch_input_finite(x, ref)) return held_sample();
+    if (!detail::pitch_input_finite(x, ref)) return detail::held_sample(last_, fault_);
     const LqiPitchParams<Scalar>& l = p_.lqi;
     const Scalar e = x[state::theta] - ref.theta_d, abs_e = e < Scalar(0) ? -e : e;
     const Scalar rate = ref.theta_d_dot < Scalar(0) ? -ref.theta_d_dot : ref.theta_d_dot;
@@ -279,7 +280,8 @@ class DiscreteSlidingPitchController {
       holding_ = false;
       const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dh =
           detail::pitch_deviation(x, ref, hold_, q_);
-      if (!start_at(x, ref, hold_.r_p1_trim - hold_.K.dot(dh))) return held_sample();
+      if (!start_at(x, ref, hold_.r_p1_trim - hold_.K.dot(dh)))
+        return detail::held_sample(last_, fault_);
     }
     entry_count_ = still && p_.hold.active() && !(abs_e > p_.hold.band) ? entry_count_ + 1 : 0;
     const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx = detail::pitch_deviation(x, ref, l, q_);
@@ -398,14 +400,6 @@ class DiscreteSlidingPitchController {
     out.integrating = dq != Scalar(0);
     if (out.integrating) q_ += dq;
     return win;
-  }
-
-  DiscreteSlidingSample<Scalar> held_sample() noexcept {
-    fault_ = true;
-    DiscreteSlidingSample<Scalar> held = last_;
-    held.held = true;
-    held.fault = true;
-    return held;
   }
 
   // Sets the integral and z so that the manoeuvre law's command at (x, ref) is r_target, with

@@ -26,6 +26,7 @@
 #include <limits>
 
 #include "aug/control/discrete_riccati.hpp"
+#include "aug/control/held_sample.hpp"
 #include "aug/control/references.hpp"
 #include "aug/model/sampled_pitch_model.hpp"
 
@@ -255,13 +256,7 @@ class LqiPitchController {
   /// first), the integral is unchanged and the fault latches.
   [[nodiscard]] LqiSample<Scalar> update(const State& x,
                                          const PitchReference<Scalar>& ref) noexcept {
-    if (!detail::pitch_input_finite(x, ref)) {
-      fault_ = true;
-      LqiSample<Scalar> held = last_;
-      held.held = true;
-      held.fault = true;
-      return held;
-    }
+    if (!detail::pitch_input_finite(x, ref)) return detail::held_sample(last_, fault_);
     const Eigen::Matrix<Scalar, kSampledPitchStates, 1> dx =
         detail::pitch_deviation(x, ref, p_, q_);
     const Scalar e = dx[0];

@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "aug/control/held_sample.hpp"
 #include "aug/control/references.hpp"
 #include "aug/core/result.hpp"
 #include "aug/model/state.hpp"
@@ -82,13 +83,8 @@ class PilotPitchController {
   [[nodiscard]] PilotSample<Scalar> update(const State& x,
                                            const PitchReference<Scalar>& ref) noexcept {
     using aug::detail::is_finite;
-    if (!is_finite(x[state::theta]) || !is_finite(x[state::r_p1]) || !is_finite(ref.theta_d)) {
-      fault_ = true;
-      PilotSample<Scalar> held = last_;
-      held.held = true;
-      held.fault = true;
-      return held;
-    }
+    if (!is_finite(x[state::theta]) || !is_finite(x[state::r_p1]) || !is_finite(ref.theta_d))
+      return detail::held_sample(last_, fault_);
     if (!started_) {
       c_ = clamp(x[state::r_p1]);
       sent_ = c_;
