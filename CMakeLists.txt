@@ -39,11 +39,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(aug_project_options INTERFACE -fno-tree-slp-vectorize)
 endif()
 if(AUG_SANITIZE)
-  # GCC 12's -fsanitize=address makes -Wmaybe-uninitialized fire inside libstdc++ <regex>
-  # (used by Catch2); keep it a warning there.
   target_compile_options(aug_project_options INTERFACE -fsanitize=address,undefined
-                                                       -fno-sanitize-recover=all -fno-omit-frame-pointer
-                                                       -Wno-error=maybe-uninitialized)
+                                                       -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's -fsanitize=address makes -Wmaybe-uninitialized fire inside libstdc++ <regex>
+    # (used by Catch2); keep it a warning there.
+    target_compile_options(aug_project_options INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
   target_link_options(aug_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Set up and run the whole test suite: install missing packages, build, ctest (Release), then the
-# same suite again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Set up and run the test suite: install missing packages, build, run every test (Release), then
+# build and run the sanitizer suite under AddressSanitizer + UndefinedBehaviorSanitizer.
 # Usage: scripts/test.sh [--no-sanitize]
 # Prints the wall time of each phase at the end (docs/development.md "Test suite run time").
 set -euo pipefail
@@ -22,28 +22,32 @@ lap() {  # lap <phase>: the seconds since the previous lap
 bash scripts/install-deps.sh --plots --embedded --fuzz
 lap install-deps
 
-# build/ with exactly the options of scripts/run.sh (its Release build plus the tests, both on by
-# default), so that after run.sh nothing it built (aug_sim, aug_trim) is compiled again.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAUG_BUILD_TESTS=ON -DAUG_BUILD_APPS=ON -DAUG_SANITIZE=OFF
-cmake --build build -j"$jobs"
+# clang++ (installed above, for the fuzzers) compiles this code base in less than half of GCC 12's
+# time; GCC still builds the apps in scripts/run.sh and the firmware of the embedded tests.
+compiler=()
+if command -v clang++ >/dev/null 2>&1 && command -v clang >/dev/null 2>&1; then
+  compiler=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)
+else
+  echo "test.sh: clang++ not found: building with the default compiler (about twice as long)"
+fi
+
+cmake -S . -B build-test "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DAUG_BUILD_TESTS=ON \
+  -DAUG_BUILD_APPS=ON -DAUG_SANITIZE=OFF
+cmake --build build-test -j"$jobs"
 lap "release build"
-ctest --test-dir build --output-on-failure -j"$jobs"
+ctest --test-dir build-test --output-on-failure -j"$jobs"
 lap "release ctest"
 
 if [ "$sanitize" -eq 1 ]; then
-  # -O2 as RelWithDebInfo, but -g1 (line tables and function names: all that the sanitizers'
-  # reports print) instead of -g: full debug info of the heavily templated tests made this build
-  # six times the Release one (docs/development.md "Test suite run time").
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAUG_SANITIZE=ON \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
-  cmake --build build-asan -j"$jobs"
+  # The sanitizer suite (tests/CMakeLists.txt): the executables that compile every library header
+  # and the scenario reader, its long missions shortened (tests/support/sanitizer.hpp); every
+  # test ran whole in the Release pass above. -O1 with line tables only: what the reports print.
+  cmake -S . -B build-asan "${compiler[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAUG_SANITIZE=ON \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+  cmake --build build-asan -j"$jobs" --target aug_sanitizer_suite
   lap "asan build"
-  # Not repeated under the sanitizers: what builds nothing with them (format_check, the Python
-  # figure tools' tests, label tools), the install/consume and cross builds, and the fuzzer
-  # (already ASan+UBSan, clang's).
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'format_check|package_|embedded_' \
-      -LE 'fuzz|tools'
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -L sanitize
   lap "asan ctest"
 fi
 echo "test.sh: wall time per phase (nproc $jobs, load average now $(cut -d' ' -f1-3 /proc/loadavg)):"

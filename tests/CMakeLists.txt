@@ -17,9 +17,18 @@ add_library(aug_test_pch OBJECT pch.cpp)
 target_link_libraries(aug_test_pch PRIVATE aug::aug Catch2::Catch2 aug_project_options)
 target_precompile_headers(aug_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
 
-# aug_add_catch_test(<name> <sources...> [LIBS <targets...>])
+# The sanitizer suite: what scripts/test.sh builds and runs a second time under ASan+UBSan (target
+# aug_sanitizer_suite, ctest label `sanitize`). It compiles every library header and the scenario
+# reader (tests/sanitizer_coverage.py checks that) at a quarter of the whole suite's compile cost;
+# every test still runs in the Release pass (docs/development.md "Test suite run time").
+# AUG_SANITIZER_PROGRAMS: the apps whose command-line tests are in it.
+set(AUG_SANITIZER_PROGRAMS aug_sim aug_trim)
+set_property(GLOBAL PROPERTY aug_sanitizer_targets "")
+
+# aug_add_catch_test(<name> <sources...> [SANITIZE] [LIBS <targets...>])
+# SANITIZE: part of the sanitizer suite.
 function(aug_add_catch_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SANITIZE" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} $<TARGET_OBJECTS:aug_catch_main>)
   target_link_libraries(${name} PRIVATE aug::aug Catch2::Catch2 aug_project_options ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE AUG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -31,7 +40,12 @@ function(aug_add_catch_test name)
       set_source_files_properties(${src} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
     endif()
   endforeach()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  if(ARG_SANITIZE)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS sanitize)
+    set_property(GLOBAL APPEND PROPERTY aug_sanitizer_targets ${name})
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  endif()
 endfunction()
 
 # The Python-driven tests run with the interpreter CMake finds (-DPython3_EXECUTABLE=... picks
@@ -82,6 +96,36 @@ foreach(layer model control estimation sim apps tools package embedded capi cost
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# The sanitizer suite's executables and the programs its command-line tests run; the check that it
+# compiles every library header and every reader header (scripts/test.sh runs it first).
+get_property(aug_sanitizer_targets GLOBAL PROPERTY aug_sanitizer_targets)
+set(aug_sanitizer_sources "")
+foreach(t ${aug_sanitizer_targets} ${AUG_SANITIZER_PROGRAMS} aug_scenario_run)
+  if(TARGET ${t})
+    get_target_property(srcs ${t} SOURCES)
+    get_target_property(dir ${t} SOURCE_DIR)
+    foreach(src ${srcs})
+      if(NOT src MATCHES "^\\$<")
+        get_filename_component(path ${src} ABSOLUTE BASE_DIR ${dir})
+        list(APPEND aug_sanitizer_sources ${path})
+      endif()
+    endforeach()
+  endif()
+endforeach()
+set(aug_sanitizer_programs "")
+foreach(t ${AUG_SANITIZER_PROGRAMS})
+  if(TARGET ${t})
+    list(APPEND aug_sanitizer_programs ${t})
+  endif()
+endforeach()
+add_custom_target(aug_sanitizer_suite DEPENDS ${aug_sanitizer_targets} ${aug_sanitizer_programs})
+if(Python3_Interpreter_FOUND)
+  string(REPLACE ";" "," sources_arg "${aug_sanitizer_sources}")
+  add_test(NAME sanitizer_suite_coverage
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_coverage.py
+                   ${PROJECT_SOURCE_DIR} ${sources_arg})
+endif()
 
 # Style is checked, not discussed: every C++ file must be as clang-format 14 writes it.
 find_program(AUG_CLANG_FORMAT NAMES clang-format-14 clang-format)

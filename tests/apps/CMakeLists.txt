@@ -17,6 +17,11 @@ function(aug_add_cli_test name)
   string(REPLACE ";" "|" cmd "${ARG_COMMAND}")  # RunExpect.cmake splits on |
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs} -P
                                 ${PROJECT_SOURCE_DIR}/cmake/RunExpect.cmake)
+  # In the sanitizer suite when its program is (tests/CMakeLists.txt).
+  list(GET ARG_COMMAND 0 program)
+  if(program MATCHES "TARGET_FILE:([A-Za-z0-9_]+)>" AND CMAKE_MATCH_1 IN_LIST AUG_SANITIZER_PROGRAMS)
+    set_tests_properties(${name} PROPERTIES LABELS sanitize)
+  endif()
 endfunction()
 
 set(num "-?[0-9.]+(e-?[0-9]+)?")
@@ -56,7 +61,7 @@ if(TARGET aug_sim)
   # aug_scenario_run: the simulation compiled once for the apps and these tests
   # (apps/run_scenario.hpp says why).
   aug_add_catch_test(aug_tests_apps test_scenario_file.cpp test_scenario_world.cpp test_mission.cpp
-                     test_autopilot_cycle.cpp test_pitch_moment.cpp LIBS aug_scenario_run
+                     test_autopilot_cycle.cpp test_pitch_moment.cpp SANITIZE LIBS aug_scenario_run
                      tomlplusplus::tomlplusplus)
   aug_add_catch_test(aug_tests_reliability test_reliability.cpp
                      LIBS aug_scenario_run tomlplusplus::tomlplusplus)
@@ -67,6 +72,7 @@ if(TARGET aug_sim)
     add_test(NAME apps_sim_${case}
              COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim} -DWORK=${sim_scratch}/${case} -DCASE=${case}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/SimOutputs.cmake)
+    set_tests_properties(apps_sim_${case} PROPERTIES LABELS sanitize)
   endforeach()
   # Reliability: too-big runs, one file from two runs, late events, messages, signals, concurrent
   # runs into one folder, a full disk, SIGKILL's leftovers (tests/apps/reliability.py; 77 = skipped).
@@ -76,7 +82,7 @@ if(TARGET aug_sim)
                         ${sim_scratch}/reliability_${case}
                         ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures ${case})
     set_tests_properties(apps_reliability_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
-                                                             LABELS reliability)
+                                                             LABELS "reliability;sanitize")
   endforeach()
   # libFuzzer on the scenario reader and aug_sim's command line: tests/fuzz/Fuzz.cmake.
   include(${PROJECT_SOURCE_DIR}/tests/fuzz/Fuzz.cmake)
@@ -112,7 +118,7 @@ if(TARGET aug_sim)
     COMMAND ${sim} --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures/unknown_key.toml
             --out ${sim_scratch}/usage)
   # aug_mc: determinism over threads and shards, resume, refusals (monte_carlo.py).
-  aug_add_catch_test(aug_tests_uncertainty test_uncertainty.cpp
+  aug_add_catch_test(aug_tests_uncertainty test_uncertainty.cpp SANITIZE
                      LIBS aug_scenario_run tomlplusplus::tomlplusplus)
   if(TARGET aug_mc)
     foreach(case jobs shards resume refusals sim success)

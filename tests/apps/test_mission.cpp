@@ -13,6 +13,7 @@
 #include <string>
 
 #include "../../apps/scenario_file.hpp"
+#include "../support/sanitizer.hpp"
 #include "../support/scratch.hpp"
 #include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
@@ -63,6 +64,8 @@ void check_refused(const std::string& key, const std::string& line, const std::s
 void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
   auto sc = read_scenario_file(kScenarios / "sawtooth.toml");
   sc.integrator = integrator;
+  const std::size_t yos = aug::test::kSanitized ? 2 : 5;  // support/sanitizer.hpp
+  sc.mission.yos = static_cast<long>(yos);
   double z_max = 0, z_min = 1e9;
   const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
     if (r.t > 100) {  // after the first dive has left the start depth
@@ -73,7 +76,7 @@ void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
   INFO(name << " " << out.result.reason);
   REQUIRE(out.result.status == RunStatus::ok);
   CHECK(out.mission_complete);
-  REQUIRE(out.yos.size() == 5);
+  REQUIRE(out.yos.size() == yos);
   for (const auto& y : out.yos) {
     INFO("yo " << y.yo);
     CHECK(y.complete == 1);
@@ -93,7 +96,10 @@ void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
     CHECK(y.E_pump > 0);
     CHECK(y.E_drive > 0);
   }
-  CHECK(z_max == Approx(50 + out.yos[2].overshoot_bottom).margin(0.05));
+  double overshoot_bottom_max = 0;
+  for (const auto& y : out.yos)
+    overshoot_bottom_max = std::max(overshoot_bottom_max, y.overshoot_bottom);
+  CHECK(z_max == Approx(50 + overshoot_bottom_max).margin(0.05));
   CHECK(z_min <= 1.0);  // the surfacing ends at surface_depth
   CHECK(z_min > 0.9);
   // metrics.csv describes the whole mission: the worst leg, the sums over the yos (the last yo
@@ -107,12 +113,12 @@ void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
     distance += y.distance_ground;
     energy += y.E_total;
   }
-  CHECK(m.yos_complete == 5);
+  CHECK(m.yos_complete == static_cast<long>(yos));
   CHECK(m.leg_xi_error_max == Approx(xi_max));
   CHECK(m.leg_xi_error_max < 0.5);
   CHECK(m.overshoot_max == Approx(overshoot));
   CHECK(m.distance_ground == Approx(distance));
-  CHECK(m.distance_ground > 4 * out.yos.back().distance_ground);
+  CHECK(m.distance_ground > static_cast<double>(yos - 1) * out.yos.back().distance_ground);
   CHECK(m.E_total == Approx(energy));
   CHECK(m.energy_per_km == Approx(energy / (distance / 1000)));
   CHECK(m.leg_xi_settling_max < 60);  // every leg settles within the 60 s transient
@@ -240,8 +246,9 @@ TEST_CASE("[ocean.current] and [ocean.waves] are read and checked", "[apps][ocea
 
 TEST_CASE("the sheared-current sawtooth: drift over ground, glide through the water",
           "[apps][mission][current]") {
-  const auto still = read_scenario_file(kScenarios / "sawtooth.toml");
-  const auto shear = read_scenario_file(kScenarios / "sawtooth_shear.toml");
+  auto still = read_scenario_file(kScenarios / "sawtooth.toml");
+  auto shear = read_scenario_file(kScenarios / "sawtooth_shear.toml");
+  if (aug::test::kSanitized) still.mission.yos = shear.mission.yos = 1;  // support/sanitizer.hpp
   const auto a = aug::apps::run_scenario(still, "vgstw", [](const aug::sim::TraceRow&) {});
   const auto b = aug::apps::run_scenario(shear, "vgstw", [](const aug::sim::TraceRow&) {});
   REQUIRE(a.mission_complete);
@@ -275,6 +282,8 @@ TEST_CASE("guidance on a mission: each leg's depth rate held through a thermocli
           "[apps][mission][guidance]") {
   auto sc = read_scenario_file(kScenarios / "sawtooth_density.toml");
   REQUIRE(sc.guided);
+  const long yos = sc.mission.yos;
+  if (aug::test::kSanitized) sc.mission.yos = 2;  // support/sanitizer.hpp
   for (const char* name : {"stw", "vgstw"}) {
     double leg = -1, t_leg = 0, worst = 0, command[2] = {0, 0};
     const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
@@ -289,7 +298,8 @@ TEST_CASE("guidance on a mission: each leg's depth rate held through a thermocli
     INFO(name << " " << out.result.reason);
     REQUIRE(out.result.status == RunStatus::ok);
     CHECK(out.mission_complete);
-    CHECK(out.yos.size() == 5);
+    CHECK(out.yos.size() == static_cast<std::size_t>(sc.mission.yos));
+    CHECK(yos == 5);
     // The command is each leg's trim depth rate, V sin|xi| = 0.3 sin(25 deg), down then up.
     CHECK(command[0] == Approx(0.1268).epsilon(1e-3));
     CHECK(command[1] == Approx(-0.1268).epsilon(1e-3));

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/sanitizer.hpp"
 #include "../support/scratch.hpp"
 #include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
@@ -568,7 +569,9 @@ TEST_CASE("sensors and the EKF in the loop: datasheet noise, v1 and v3 not measu
 
 TEST_CASE("no shipped scenario flies above the sea surface", "[apps][scenario][surface]") {
   for (const auto& file : shipped_scenarios()) {
-    const auto sc = read_scenario_file(file);
+    auto sc = read_scenario_file(file);
+    // Under the sanitizers the first minute of each (support/sanitizer.hpp).
+    if (aug::test::kSanitized) sc.loop.duration = std::min(sc.loop.duration, 60.0);
     for (const auto& name : sc.controller_names()) {
       INFO(file.filename().string() << " " << name);
       double z_min = 1e9;

@@ -6,7 +6,7 @@ endif()
 enable_language(C)
 
 # The same state sequences through the C++ controllers and the C API: bit-identical outputs.
-aug_add_catch_test(aug_tests_capi test_capi.cpp LIBS aug_c)
+aug_add_catch_test(aug_tests_capi test_capi.cpp SANITIZE LIBS aug_c)
 
 # A C99 program (compiled as C, warnings are errors) that uses only aug_c.h.
 add_executable(aug_capi_c_program test_capi_program.c)
@@ -16,3 +16,5 @@ target_compile_options(aug_capi_c_program PRIVATE -Wall -Wextra -Wpedantic -Wstr
                                                   -Werror)
 target_link_libraries(aug_capi_c_program PRIVATE aug_c aug_project_options m)
 add_test(NAME capi_c_program COMMAND aug_capi_c_program)
+set_tests_properties(capi_c_program PROPERTIES LABELS sanitize)
+set_property(GLOBAL APPEND PROPERTY aug_sanitizer_targets aug_capi_c_program)

@@ -88,6 +88,8 @@ TEST_CASE("The allocation counter and Eigen's guard work", "[control][alloc][gli
   {
     Armed armed;
     std::unique_ptr<int[]> p(new int[n]);
+    int* volatile escaped = p.get();  // stored, so that clang may not elide the allocation
+    (void)escaped;
     p[0] = 1;
     sink = p[0];
     CHECK_FALSE(Eigen::internal::is_malloc_allowed());

@@ -32,6 +32,8 @@ TEST_CASE("The allocation counter works", "[control][alloc]") {
   {
     Armed armed;
     std::unique_ptr<int[]> p(new int[n]);
+    int* volatile escaped = p.get();  // stored, so that clang may not elide the allocation
+    (void)escaped;
     p[0] = 1;
     sink = p[0];
   }

@@ -100,6 +100,11 @@ void report(const char* what, const Run& r) {
 TEST_CASE("the counting allocator sees what it must", "[sim][no_alloc]") {
   const Allocations a = counting([] {
     auto* v = new std::vector<double>(100);
+    // Both pointers stored, so that clang may not elide the allocations.
+    std::vector<double>* volatile escaped = v;
+    double* volatile buffer = v->data();
+    (void)escaped;
+    (void)buffer;
     delete v;
   });
   CHECK(a.new_calls == 2);  // the vector object and its buffer
