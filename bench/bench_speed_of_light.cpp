@@ -42,7 +42,7 @@ struct LoopResult {
 LoopResult speed_of_light(const aug::sim::Scenario& sc, std::FILE* out, int thin) {
   using namespace aug;
   const GliderModel<double> model(sc.plant);
-  const sim::Manoeuvre m = sim::manoeuvre(sc);
+  const sim::Manoeuvre m = sim::manoeuvre(sc, sim::RunTrims::of(sc));
   GliderState<double> x = m.x0;
   const double theta_d = m.ref.pitch.theta_d, m_b_d = m.ref.buoyancy.m_b_d;
   const double Ts = sc.loop.sample_time, c1 = 0.8, k1 = 2.0, c_r = 10.0;

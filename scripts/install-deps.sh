@@ -9,7 +9,7 @@
 #   --fuzz      also clang and libclang-rt-14-dev (libFuzzer: the `fuzz` ctest, tests/fuzz/)
 set -euo pipefail
 
-pkgs=(cmake g++ make libeigen3-dev libsundials-dev catch2 libtomlplusplus-dev libcli11-dev
+pkgs=(cmake g++ make ninja-build libeigen3-dev libsundials-dev catch2 libtomlplusplus-dev libcli11-dev
       libnlopt-cxx-dev clang-format python3)
 for arg in "$@"; do
   case "$arg" in

@@ -31,8 +31,14 @@ else
   echo "test.sh: clang++ not found: building with the default compiler (about twice as long)"
 fi
 
-cmake -S . -B build-test "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release -DAUG_BUILD_TESTS=ON \
-  -DAUG_BUILD_APPS=ON -DAUG_SANITIZE=OFF
+# Ninja schedules the two cores better than make (a minute less on the Release build); a build
+# folder keeps the generator it was made with.
+generator() {  # generator <build dir>: -G for a new folder
+  if [ ! -f "$1/CMakeCache.txt" ] && command -v ninja >/dev/null 2>&1; then echo "-GNinja"; fi
+}
+
+cmake -S . -B build-test $(generator build-test) "${compiler[@]}" -DCMAKE_BUILD_TYPE=Release \
+  -DAUG_BUILD_TESTS=ON -DAUG_BUILD_APPS=ON -DAUG_SANITIZE=OFF
 cmake --build build-test -j"$jobs"
 lap "release build"
 ctest --test-dir build-test --output-on-failure -j"$jobs"
@@ -42,7 +48,7 @@ if [ "$sanitize" -eq 1 ]; then
   # The sanitizer suite (tests/CMakeLists.txt): the executables that compile every library header
   # and the scenario reader, its long missions shortened (tests/support/sanitizer.hpp); every
   # test ran whole in the Release pass above. -O1 with line tables only: what the reports print.
-  cmake -S . -B build-asan "${compiler[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAUG_SANITIZE=ON \
+  cmake -S . -B build-asan $(generator build-asan) "${compiler[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAUG_SANITIZE=ON \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
   cmake --build build-asan -j"$jobs" --target aug_sanitizer_suite
   lap "asan build"

@@ -44,23 +44,13 @@ inline AlgorithmParams read_algorithm(Section s, control::Algorithm kind,
   const double z_max = s.positive("z_max", std::numeric_limits<double>::infinity());
   for (const AlgorithmKey& r : kAlgorithmKeys)
     if (r.kind == kind) s.read(r.k, a);
-  switch (kind) {
-    case control::Algorithm::stw:
-      a.stw.discretisation = disc;
-      a.stw.limits.z_max = z_max;
-      break;
-    case control::Algorithm::generalized:
-      a.generalized.discretisation = disc;
-      a.generalized.limits.z_max = z_max;
-      break;
-    case control::Algorithm::variable_gain:
-      a.variable_gain.discretisation = disc;
-      a.variable_gain.limits.z_max = z_max;
-      if (bounds) {
-        s.read_all(kBoundKeys, *bounds);
-        if (const Status bs = bounds->validate(); !bs) s.fail(bs.error(), kBoundKeys);
-      }
-      break;
+  control::visit_params(a, [&](auto& params) {
+    params.discretisation = disc;
+    params.limits.z_max = z_max;
+  });
+  if (kind == control::Algorithm::variable_gain && bounds) {
+    s.read_all(kBoundKeys, *bounds);
+    if (const Status bs = bounds->validate(); !bs) s.fail(bs.error(), kBoundKeys);
   }
   if (const Status st = a.validate(); !st) {
     for (const AlgorithmKey& r : kAlgorithmKeys)

@@ -102,6 +102,20 @@ TEMPLATE_LIST_TEST_CASE("Every algorithm of the list: validate, create, update, 
   E::params(a) = sample_params<P, Scalar>();
   REQUIRE(a.validate().ok());
 
+  // visit_params: the active member, and only it, is the one visited.
+  {
+    AlgorithmParams<Scalar> v = a;
+    int visits = 0;
+    aug::control::visit_params(v, [&](auto& p) {
+      ++visits;
+      CHECK(static_cast<const void*>(&p) == static_cast<const void*>(&E::params(v)));
+      p.limits.z_max = Scalar(0.5);
+    });
+    CHECK(visits == 1);
+    CHECK(E::params(v).limits.z_max == Scalar(0.5));
+    CHECK(v.stw.limits.z_max == (E::kind == Algorithm::stw ? Scalar(0.5) : a.stw.limits.z_max));
+  }
+
   // create: the chosen algorithm, and only it, is active.
   auto r = SuperTwistingAlgorithm<Scalar>::create(a);
   REQUIRE(r.ok());

@@ -181,6 +181,25 @@ struct Columns<pendulum::Row> {
 
 namespace {
 
+// The concepts are checked at compile time: the pendulum and its controller model them; a plant
+// without dynamics, or a controller whose update() takes no known disturbance, does not.
+struct NoDynamics {
+  using State = Eigen::Vector2d;
+  using Input = Eigen::Matrix<double, 1, 1>;
+  using Reference = pendulum::Reference;
+  using Known = pendulum::Known;
+  using Row = pendulum::Row;
+  void apply_events(double) {}
+};
+struct NoKnown {
+  pendulum::Sample update(const Eigen::Vector2d&, const pendulum::Reference&, double) const;
+};
+static_assert(aug::sim::is_plant_v<pendulum::Plant>);
+static_assert(aug::sim::is_loop_v<pendulum::Controller, pendulum::Plant>);
+static_assert(!aug::sim::is_plant_v<NoDynamics>);
+static_assert(!aug::sim::is_plant_v<int>);
+static_assert(!aug::sim::is_loop_v<NoKnown, pendulum::Plant>);
+
 using aug::sim::LoopOptions;
 using aug::sim::Mode;
 using aug::sim::RunResult;

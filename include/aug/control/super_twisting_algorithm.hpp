@@ -115,6 +115,15 @@ Status validate_algorithm(const AlgorithmParams<Scalar>& a) noexcept {
   return validate_algorithm_from<Scalar>(a);
 }
 
+template <class Scalar, class F, std::size_t I = 0>
+void visit_params_from(AlgorithmParams<Scalar>& a, F& f) {
+  if constexpr (I < AlgorithmList<Scalar>::size) {
+    using E = AlgorithmAt<I, Scalar>;
+    if (a.kind == E::kind) return f(E::params(a));
+    visit_params_from<Scalar, F, I + 1>(a, f);
+  }
+}
+
 /// Storage for exactly one of Ts (a recursive union: as large as the largest alternative).
 template <class... Ts>
 union AlgorithmStorage;
@@ -147,6 +156,13 @@ struct StorageOf<TypeList<Entries...>> {
 };
 
 }  // namespace detail
+
+/// Calls f with the parameters of a's active algorithm (its member of AlgorithmParams): for what
+/// every algorithm has alike (discretisation, limits), without a case per algorithm.
+template <class Scalar, class F>
+void visit_params(AlgorithmParams<Scalar>& a, F&& f) {
+  detail::visit_params_from<Scalar>(a, f);
+}
 
 template <class Scalar>
 class SuperTwistingAlgorithm {

@@ -43,21 +43,51 @@ struct RunOutcome {
   bool mission_complete = false;  ///< every yo (and the surfacing) flown
 };
 
-/// The start state and references of a scenario (its trims; the reader has checked them).
+/// The trims a run flies by, each computed once per run. The start is the plant's trim (the
+/// vehicle starts in steady flight through the water); everything the autopilot computes (its
+/// references, the outer law's design, the EKF) uses the model's, the model it knows. The
+/// cascades' `nominal` is this model (the reader and aug_mc set it so).
+struct RunTrims {
+  Trim<double> start{};      ///< the plant's trim of [initial]
+  Trim<double> reference{};  ///< the model's trim of [reference]
+  /// The model's trim of [initial] (what an EKF starts from), or why only the plant has one.
+  Result<Trim<double>> believed = Error{"initial", "not computed", 0.0};
+  Trim<double> dive{}, climb{};  ///< a mission's legs, the model's (else the reference's)
+
+  /// Throws std::invalid_argument naming the glide ([initial], [reference], the mission's legs)
+  /// that has no trim (the reader has checked the shipped and read files).
+  static RunTrims of(const Scenario& sc) {
+    const auto get = [](const GliderParameters<double>& p, double xi, double V, const char* what) {
+      const auto t = compute_trim(p, xi, V);
+      if (!t) throw std::invalid_argument(what + to_message(t.error()));
+      return t.value();
+    };
+    RunTrims t;
+    t.start = get(sc.plant, sc.initial.glide_angle, sc.initial.speed, "initial: ");
+    t.reference = get(sc.model, sc.reference.glide_angle, sc.reference.speed, "reference: ");
+    t.believed = compute_trim(sc.model, sc.initial.glide_angle, sc.initial.speed);
+    t.dive = t.climb = t.reference;
+    if (sc.mission.active) {
+      const MissionSpec& ms = sc.mission;
+      t.dive = get(sc.model, ms.dive_glide_angle, ms.dive_speed, "mission: dive: ");
+      t.climb = get(sc.model, ms.climb_glide_angle, ms.climb_speed, "mission: climb: ");
+    }
+    return t;
+  }
+};
+
+/// The start state and references of a scenario, and the trims they come from.
 struct Manoeuvre {
   GliderState<double> x0 = GliderState<double>::Zero();
   control::GliderReference<double> ref{};
+  RunTrims trims{};
 };
 
-/// The start state is the plant's trim (the vehicle starts in steady flight through the water);
-/// the references are the model's trim (what the autopilot computes from the model it knows).
-inline Manoeuvre manoeuvre(const Scenario& sc) {
-  const auto x0 = compute_trim(sc.plant, sc.initial.glide_angle, sc.initial.speed);
-  const auto xr = compute_trim(sc.model, sc.reference.glide_angle, sc.reference.speed);
-  if (!x0) throw std::invalid_argument("initial: " + to_message(x0.error()));
-  if (!xr) throw std::invalid_argument("reference: " + to_message(xr.error()));
+/// The start state is the plant's trim at the initial depth, the references the model's trim.
+inline Manoeuvre manoeuvre(const Scenario& sc, const RunTrims& trims) {
   Manoeuvre m;
-  m.x0 = x0.value().state();
+  m.trims = trims;
+  m.x0 = trims.start.state();
   m.x0[state::z] = sc.initial_depth;
   // In moving water the trim is flown through the water: over ground the water's velocity adds.
   const WaterVelocity<double> w =
@@ -67,8 +97,8 @@ inline Manoeuvre manoeuvre(const Scenario& sc) {
           : WaterVelocity<double>{};
   m.x0[state::v1] += w.u1;
   m.x0[state::v3] += w.u3;
-  m.ref.pitch.theta_d = xr.value().theta;
-  m.ref.buoyancy.m_b_d = xr.value().m_b;
+  m.ref.pitch.theta_d = trims.reference.theta;
+  m.ref.buoyancy.m_b_d = trims.reference.m_b;
   return m;
 }
 
@@ -110,17 +140,15 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
                Refs& refs, Record& record) {
   constexpr bool mission = std::is_same_v<std::decay_t<Refs>, MissionReferences>;
   // Without guidance the depth-rate reference is the reference trim's steady depth rate.
-  const auto trim_z_dot = [&](const GlideSpec& g) {
-    const auto trim = compute_trim(sc.model, g.glide_angle, g.speed);
-    return trim ? GliderModel<double>(sc.model).derivative(0.0, trim.value().state(),
-                                                           GliderInput<double>::Zero())[state::z]
-                : 0.0;
+  const auto trim_z_dot = [&](const Trim<double>& trim) {
+    return GliderModel<double>(sc.model).derivative(0.0, trim.state(),
+                                                    GliderInput<double>::Zero())[state::z];
   };
-  const double z_dot_trim = trim_z_dot(sc.reference);
+  const double z_dot_trim = trim_z_dot(m.trims.reference);
   double z_dot_leg[2] = {z_dot_trim, z_dot_trim};
   if constexpr (mission) {
-    z_dot_leg[0] = trim_z_dot({sc.mission.dive_glide_angle, sc.mission.dive_speed});
-    z_dot_leg[1] = trim_z_dot({sc.mission.climb_glide_angle, sc.mission.climb_speed});
+    z_dot_leg[0] = trim_z_dot(m.trims.dive);
+    z_dot_leg[1] = trim_z_dot(m.trims.climb);
   }
   if constexpr (!control::is_guided<Loop>::value && !is_leg_guided<Loop>::value) {
     if (sc.guided) {  // [guidance]: the outermost loop, on what the sensors give
@@ -232,15 +260,11 @@ RunOutcome fly(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, const
 /// A mission's references: the legs' trims of the model, the pitch shaped at each switch unless
 /// the scenario asks for steps (aug/mission/mission.hpp).
 template <class Loop, class Record>
-RunOutcome fly_mission(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, Record& record) {
-  const Manoeuvre m = manoeuvre(sc);
+RunOutcome fly_mission(const Scenario& sc, const Manoeuvre& m, Loop& loop,
+                       const ClosedLoopOptions& o, Record& record) {
   const MissionSpec& ms = sc.mission;
-  const auto dive = compute_trim(sc.model, ms.dive_glide_angle, ms.dive_speed);
-  const auto climb = compute_trim(sc.model, ms.climb_glide_angle, ms.climb_speed);
-  if (!dive) throw std::invalid_argument("mission: dive: " + to_message(dive.error()));
-  if (!climb) throw std::invalid_argument("mission: climb: " + to_message(climb.error()));
-  const LegTrims trims{dive.value().theta, dive.value().m_b, climb.value().theta,
-                       climb.value().m_b};
+  const LegTrims trims{m.trims.dive.theta, m.trims.dive.m_b, m.trims.climb.theta,
+                       m.trims.climb.m_b};
   const auto created = control::PitchReferenceShaper<double>::create(sc.shaping);
   if (!created) throw std::invalid_argument("reference: " + to_message(created.error()));
   MissionReferences refs(ms, trims, sc.shape_pitch ? &created.value() : nullptr, m.x0[state::theta],
@@ -249,9 +273,10 @@ RunOutcome fly_mission(const Scenario& sc, Loop& loop, const ClosedLoopOptions& 
 }
 
 template <class Loop, class Record>
-RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o, Record& record) {
-  if (sc.mission.active) return fly_mission(sc, loop, o, record);
-  const Manoeuvre m = manoeuvre(sc);
+RunOutcome fly_shaped(const Scenario& sc, const RunTrims& trims, Loop& loop,
+                      const ClosedLoopOptions& o, Record& record) {
+  const Manoeuvre m = manoeuvre(sc, trims);
+  if (sc.mission.active) return fly_mission(sc, m, loop, o, record);
   if (!sc.shape_pitch) {
     const control::GliderReference<double> step = m.ref;
     return fly(sc, loop, o, m, step, record);
@@ -277,12 +302,13 @@ RunOutcome fly_shaped(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o
 namespace detail {
 /// The EKF an estimating autopilot starts with: its model, started in the model's trim of the
 /// initial glide (what it believes), measurement noise from the scenario's sensors.
-inline estimation::GliderEkf<double> make_ekf(const Scenario& sc, bool (&measured)[8]) {
+inline estimation::GliderEkf<double> make_ekf(const Scenario& sc, const RunTrims& trims,
+                                              bool (&measured)[8]) {
   estimation::GliderEkfParams<double> p;
   p.nominal = sc.model;
-  const auto x0 = compute_trim(sc.model, sc.initial.glide_angle, sc.initial.speed);
-  if (!x0) throw std::invalid_argument("initial: " + to_message(x0.error()));
-  p.initial_state = x0.value().state();
+  if (!trims.believed)
+    throw std::invalid_argument("initial: " + to_message(trims.believed.error()));
+  p.initial_state = trims.believed.value().state();
   static constexpr int glider_index[8] = {state::theta,    state::omega2, state::z,  state::r_p1,
                                           state::r_p1_dot, state::m_b,    state::v1, state::v3};
   for (int i = 0; i < 8; ++i) {
@@ -298,13 +324,13 @@ inline estimation::GliderEkf<double> make_ekf(const Scenario& sc, bool (&measure
 
 /// Flies `loop` on the sensors as they are, or on the EKF's estimate.
 template <class Loop, class Record>
-RunOutcome fly_estimated(const Scenario& sc, Loop& loop, const ClosedLoopOptions& o,
-                         Record& record) {
-  if (sc.estimator == Estimator::none) return fly_shaped(sc, loop, o, record);
+RunOutcome fly_estimated(const Scenario& sc, const RunTrims& trims, Loop& loop,
+                         const ClosedLoopOptions& o, Record& record) {
+  if (sc.estimator == Estimator::none) return fly_shaped(sc, trims, loop, o, record);
   bool measured[8];
-  const estimation::GliderEkf<double> ekf = make_ekf(sc, measured);
+  const estimation::GliderEkf<double> ekf = make_ekf(sc, trims, measured);
   estimation::EstimatedController<Loop> estimated(ekf, loop, measured);
-  return fly_shaped(sc, estimated, o, record);
+  return fly_shaped(sc, trims, estimated, o, record);
 }
 }  // namespace detail
 
@@ -313,13 +339,12 @@ RunOutcome fly_estimated(const Scenario& sc, Loop& loop, const ClosedLoopOptions
 /// cascade's command filter and rail. One design function, so the gains always fit the rate
 /// flown. The LQI is the sliding law with k1 = k2 = 0 and no surface (the same commands).
 inline control::DiscreteSlidingParams<double> design_outer_law(
-    const Scenario& sc, const CascadeSpec& spec, const control::CascadeParams<double>& p) {
+    const Scenario& sc, const RunTrims& trims, const CascadeSpec& spec,
+    const control::CascadeParams<double>& p) {
   control::DiscreteSlidingDesign d = spec.outer_design;
   d.lqi.T = p.outer_decimation * sc.loop.sample_time;
   d.lqi.nominal = p.nominal;
-  const auto trim = compute_trim(p.nominal, sc.reference.glide_angle, sc.reference.speed);
-  if (!trim) throw std::invalid_argument("reference: " + to_message(trim.error()));
-  d.lqi.trim = trim.value();
+  d.lqi.trim = trims.reference;
   // A servo drive takes the mass to its setpoint (the held model) and reaches T x its speed in a
   // cycle; ideal drives follow the cascade's command filter.
   const ActuatorSpec& drive = sc.loop.actuators;
@@ -367,11 +392,11 @@ inline control::DiscreteSlidingParams<double> design_outer_law(
 
 /// The sliding outer loop needs v -> s1_bar minimum phase (control/cascade_zeros.hpp) at both
 /// ends of the manoeuvre; a k_xi past the edge is refused, naming the key and the edge.
-inline void check_minimum_phase(const Scenario& sc, const CascadeSpec& spec,
+inline void check_minimum_phase(const RunTrims& trims, const CascadeSpec& spec,
                                 const control::CascadeParams<double>& p) {
-  for (const GlideSpec& g : {sc.initial, sc.reference}) {
-    const auto trim = compute_trim(p.nominal, g.glide_angle, g.speed);
-    if (!trim) continue;  // the run's own checks name an unreachable trim
+  const Result<Trim<double>> ends[2] = {trims.believed, trims.reference};
+  for (const auto& trim : ends) {
+    if (!trim) continue;  // only the plant reaches the initial glide: nothing of the model's
     if (const Status st = control::check_minimum_phase(p, trim.value()); !st)
       throw std::invalid_argument("cascade." + spec.name + ".k_xi: " + to_message(st.error()));
   }
@@ -390,6 +415,7 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
   // The events must leave a valid plant (the reader has said which one does not).
   if (const Status st = o.GliderWorld::validate(sc.plant); !st)
     throw std::invalid_argument(to_message(st.error()));
+  const RunTrims trims = RunTrims::of(sc);
   if (sc.structure == Structure::paper) {
     const SingleLoopSpec& spec = detail::find_spec(sc.single_loops, name);
     o.disturbance_known_to_controller =
@@ -397,7 +423,7 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
     const auto created = control::SingleLoopController<double>::create(spec.params);
     if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
     auto loop = created.value();
-    return detail::fly_estimated(sc, loop, o, record);
+    return detail::fly_estimated(sc, trims, loop, o, record);
   }
   const CascadeSpec& spec = detail::find_spec(sc.cascades, name);
   control::CascadeParams<double> params = spec.params;
@@ -419,12 +445,13 @@ RunOutcome run(const Scenario& sc, const std::string& name, Record&& record) {
         std::isnan(spec.pump_hysteresis) ? pump_hysteresis(sc) : spec.pump_hysteresis;
   }
   if (params.outer_law == control::OuterLaw::lqi || params.outer_law == control::OuterLaw::sliding)
-    params.sliding = design_outer_law(sc, spec, params);
-  if (params.outer_law == control::OuterLaw::super_twisting) check_minimum_phase(sc, spec, params);
+    params.sliding = design_outer_law(sc, trims, spec, params);
+  if (params.outer_law == control::OuterLaw::super_twisting)
+    check_minimum_phase(trims, spec, params);
   const auto created = control::CascadeController<double>::create(params);
   if (!created) throw std::invalid_argument(name + ": " + to_message(created.error()));
   auto loop = created.value();
-  return detail::fly_estimated(sc, loop, o, record);
+  return detail::fly_estimated(sc, trims, loop, o, record);
 }
 
 }  // namespace aug::sim

@@ -28,6 +28,8 @@
 //   `bool finished() const` ends the run (status ok) after the sample where it returns true.
 // Loop concept: Sample update(x, ref, dt, known) (Sample has .u); for the continuous mode also
 //   integral_count, Integrals, initial_integrals(x), continuous(x, ref, z, z_dot, known).
+// is_plant_v and is_loop_v check both at compile time; simulate() refuses a type that does not
+// model them with a message that lists what the concept needs.
 
 #include <cmath>
 #include <cstdio>
@@ -195,13 +197,79 @@ bool refs_finished(const Refs& refs) {
   else
     return false;
 }
+
+/// The Plant concept's types (State, Input, Reference, Known, Row) and members, checked by
+/// simulate() with a message that names what is missing.
+template <class P, class = void>
+struct has_plant_types : std::false_type {};
+template <class P>
+struct has_plant_types<P, std::void_t<typename P::State, typename P::Input, typename P::Reference,
+                                      typename P::Known, typename P::Row>> : std::true_type {};
+template <class P, class = void>
+struct has_plant_members : std::false_type {};
+template <class P>
+struct has_plant_members<
+    P,
+    std::void_t<decltype(std::declval<P&>().apply_events(0.0)),
+                decltype(std::declval<const P&>().derivative(
+                    0.0, std::declval<const typename P::State&>(),
+                    std::declval<const typename P::Input&>())),
+                decltype(std::declval<const P&>().disturbance(
+                    0.0, std::declval<const typename P::State&>())),
+                decltype(std::declval<const P&>().known(std::declval<const typename P::Input&>())),
+                decltype(std::declval<const P&>().check(std::declval<const typename P::State&>()))>>
+    : std::bool_constant<std::is_convertible_v<decltype(std::declval<const P&>().derivative(
+                                                   0.0, std::declval<const typename P::State&>(),
+                                                   std::declval<const typename P::Input&>())),
+                                               typename P::State> &&
+                         std::is_convertible_v<decltype(std::declval<const P&>().check(
+                                                   std::declval<const typename P::State&>())),
+                                               EnvelopeCheck>> {};
+/// The Loop concept for Plant: update(x, ref, dt, known) returns a Sample with a member u.
+template <class L, class P, class = void>
+struct has_loop_update : std::false_type {};
+template <class L, class P>
+struct has_loop_update<
+    L, P,
+    std::void_t<decltype(std::declval<L&>()
+                             .update(std::declval<const typename P::State&>(),
+                                     std::declval<const typename P::Reference&>(), 0.0,
+                                     std::declval<const typename P::Known&>())
+                             .u)>> : std::true_type {};
 }  // namespace detail
+
+/// Whether P models the Plant concept (the comment at the top of this file).
+template <class P>
+constexpr bool is_plant_v = [] {
+  if constexpr (detail::has_plant_types<P>::value)
+    return detail::has_plant_members<P>::value;
+  else
+    return false;
+}();
+/// Whether L models the Loop concept for plant P.
+template <class L, class P>
+constexpr bool is_loop_v = [] {
+  if constexpr (is_plant_v<P>)
+    return detail::has_loop_update<L, P>::value;
+  else
+    return false;
+}();
 
 /// Runs the closed loop from x0. `loop` is already created and reset; `advance` is the
 /// sampled-mode plant integrator; `record(const Plant::Row&)` receives each sample.
 template <class Plant, class Loop, class Refs, class Advance, class Record>
 RunResult simulate(Plant& plant, Loop& loop, const typename Plant::State& x0, Refs&& refs,
                    const LoopOptions& o, Advance&& advance, Record&& record) {
+  static_assert(detail::has_plant_types<Plant>::value,
+                "simulate: the plant must define the types State, Input, Reference, Known and "
+                "Row (the Plant concept, aug/sim/closed_loop.hpp)");
+  static_assert(is_plant_v<Plant>,
+                "simulate: the plant must have apply_events(t), State derivative(t, x, u) const, "
+                "disturbance(t, x) const, known(d) const and EnvelopeCheck check(x) const (the "
+                "Plant concept, aug/sim/closed_loop.hpp)");
+  static_assert(is_loop_v<Loop, Plant>,
+                "simulate: the controller must have update(x, ref, dt, known) returning a sample "
+                "with a member u (the Loop concept, aug/sim/closed_loop.hpp)");
   using State = typename Plant::State;
   using Input = typename Plant::Input;
   using Reference = typename Plant::Reference;

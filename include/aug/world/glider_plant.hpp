@@ -272,6 +272,7 @@ class GliderPlant {
   bool disturbed_ = false;
   bool moment_ = false;
 };
+static_assert(is_plant_v<GliderPlant>, "GliderPlant models the Plant concept");
 
 /// The glider closed loop from plant parameters and options (builds the GliderPlant).
 template <class Loop, class Refs, class Advance, class Record>
