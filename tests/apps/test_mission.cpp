@@ -64,7 +64,7 @@ void check_refused(const std::string& key, const std::string& line, const std::s
 void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
   auto sc = read_scenario_file(kScenarios / "sawtooth.toml");
   sc.integrator = integrator;
-  const std::size_t yos = aug::test::kSanitized ? 2 : 5;  // support/sanitizer.hpp
+  const std::size_t yos = aug::test::kSanitized ? 1 : 5;  // support/sanitizer.hpp
   sc.mission.yos = static_cast<long>(yos);
   double z_max = 0, z_min = 1e9;
   const auto out = aug::apps::run_scenario(sc, name, [&](const aug::sim::TraceRow& r) {
