@@ -19,8 +19,8 @@ target_precompile_headers(aug_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
 
 # The sanitizer suite: what scripts/test.sh builds and runs a second time under ASan+UBSan (target
 # aug_sanitizer_suite, ctest label `sanitize`). It compiles every library header and the scenario
-# reader (tests/sanitizer_coverage.py checks that) at a quarter of the whole suite's compile cost;
-# every test still runs in the Release pass (docs/development.md "Test suite run time").
+# reader (tests/sanitizer_coverage.py checks that) at less than half the whole suite's compile
+# cost; every test still runs in the Release pass (docs/development.md "Test suite run time").
 # AUG_SANITIZER_PROGRAMS: the apps whose command-line tests are in it.
 set(AUG_SANITIZER_PROGRAMS aug_sim aug_trim)
 set_property(GLOBAL PROPERTY aug_sanitizer_targets "")

@@ -2,7 +2,8 @@
 #pragma once
 // kSanitized: true in a build with AddressSanitizer (scripts/test.sh's second pass). The tests
 // that fly whole missions fly a shorter version there (fewer yos, the first minute of each
-// scenario): the Release pass flies them whole, the sanitizer pass still runs every code path.
+// scenario): the Release pass flies them whole; the sanitizer pass still flies every phase of them
+// (dive, inflection, climb, surfacing) and every shipped scenario's start.
 
 namespace aug::test {
 #if defined(__SANITIZE_ADDRESS__)
