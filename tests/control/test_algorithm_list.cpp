@@ -102,6 +102,15 @@ TEMPLATE_LIST_TEST_CASE("Every algorithm of the list: validate, create, update, 
   E::params(a) = sample_params<P, Scalar>();
   REQUIRE(a.validate().ok());
 
+  // The name list holds this algorithm under its Params::name, once.
+  {
+    int found = 0;
+    for (const auto& entry : aug::control::algorithm_names(AlgorithmList<Scalar>{}))
+      if (entry.first == E::kind && entry.second == P::name) ++found;
+    CHECK(found == 1);
+    CHECK_FALSE(P::name.empty());
+  }
+
   // visit_params: the active member, and only it, is the one visited.
   {
     AlgorithmParams<Scalar> v = a;

@@ -6,6 +6,8 @@
 //   v = -k1 phi1(s) + z,   z_dot = -k2 phi2(s),
 //   phi1 = |s|^(1/2) sign(s) + k3 s,   phi2 = (1/2) sign(s) + (3/2) k3 |s|^(1/2) sign(s) + k3^2 s.
 
+#include <string_view>
+
 #include "aug/control/output_limits.hpp"
 #include "aug/control/super_twisting.hpp"
 #include "aug/control/super_twisting_state.hpp"
@@ -16,8 +18,9 @@ namespace aug::control {
 template <class Scalar_>
 struct GeneralizedSuperTwistingParams {
   using Scalar = Scalar_;
-  Scalar k1{};  ///< gain on phi1 (gamma_i1)
-  Scalar k2{};  ///< gain on phi2 (gamma_i2)
+  static constexpr std::string_view name = "generalized";  ///< as SuperTwistingParams::name
+  Scalar k1{};                                             ///< gain on phi1 (gamma_i1)
+  Scalar k2{};                                             ///< gain on phi2 (gamma_i2)
   Scalar k3{};  ///< linear term in phi1 (gamma_i3); 0 gives the classic STW with k2/2
   OutputLimits<Scalar> limits{};
   Discretisation discretisation = Discretisation::explicit_euler;

@@ -4,6 +4,7 @@
 //   v = -k1 |s|^(1/2) sign(s) + z,   z_dot = -k2 sign(s),   for  s_dot = v + d(t), |d_dot| <= L.
 
 #include <cmath>
+#include <string_view>
 
 #include "aug/control/output_limits.hpp"
 #include "aug/control/super_twisting_state.hpp"
@@ -14,8 +15,9 @@ namespace aug::control {
 template <class Scalar_>
 struct SuperTwistingParams {
   using Scalar = Scalar_;
-  Scalar k1{};  ///< gain on |s|^(1/2) sign(s)
-  Scalar k2{};  ///< gain on sign(s) in z_dot
+  static constexpr std::string_view name = "stw";  ///< in scenario files, --help and traces
+  Scalar k1{};                                     ///< gain on |s|^(1/2) sign(s)
+  Scalar k2{};                                     ///< gain on sign(s) in z_dot
   OutputLimits<Scalar> limits{};
   Discretisation discretisation = Discretisation::explicit_euler;
 

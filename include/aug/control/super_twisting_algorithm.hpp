@@ -5,13 +5,18 @@
 // the object holds only the active algorithm (a tagged union) and forwards to it.
 //
 // AlgorithmList below is the one list of algorithms: validation, creation, update, the
-// continuous form and the tests all iterate over it. A new algorithm is its header, an
-// enumerator of Algorithm, its parameters in AlgorithmParams, and one line in the list.
+// continuous form, the names (algorithm_names) and the tests all iterate over it. A new
+// algorithm is its header (its Params with a `name`), an enumerator of Algorithm, its parameters
+// in AlgorithmParams and one line in the list; the scenario reader's gain keys are in
+// apps/scenario/keys.hpp.
 
+#include <array>
 #include <cstddef>
 #include <cstring>
 #include <new>
+#include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "aug/control/generalized_super_twisting.hpp"
 #include "aug/control/super_twisting.hpp"
@@ -156,6 +161,13 @@ struct StorageOf<TypeList<Entries...>> {
 };
 
 }  // namespace detail
+
+/// The algorithms' names, in list order: each one's Params::name (aug/scenario/names.hpp).
+template <class... Entries>
+constexpr std::array<std::pair<Algorithm, std::string_view>, sizeof...(Entries)> algorithm_names(
+    detail::TypeList<Entries...>) noexcept {
+  return {{{Entries::kind, Entries::params_type::name}...}};
+}
 
 /// Calls f with the parameters of a's active algorithm (its member of AlgorithmParams): for what
 /// every algorithm has alike (discretisation, limits), without a case per algorithm.

@@ -13,6 +13,8 @@
 // [-2 epsilon, 1]], a strict Lyapunov function. The gains are evaluated at every sample and z
 // integrates k2(t,x) phi2(s) (not k2 times the integral of phi2).
 
+#include <string_view>
+
 #include "aug/control/output_limits.hpp"
 #include "aug/control/super_twisting_state.hpp"
 #include "aug/core/result.hpp"
@@ -40,10 +42,11 @@ struct VariableGains {
 
 template <class Scalar>
 struct VariableGainSuperTwistingParams {
-  Scalar beta{};     ///< > 0
-  Scalar epsilon{};  ///< > 0
-  Scalar delta{};    ///< > 0, margin on k1
-  Scalar k3{};       ///< >= 0, linear term of phi1, phi2
+  static constexpr std::string_view name = "variable_gain";  ///< as SuperTwistingParams::name
+  Scalar beta{};                                             ///< > 0
+  Scalar epsilon{};                                          ///< > 0
+  Scalar delta{};                                            ///< > 0, margin on k1
+  Scalar k3{};                                               ///< >= 0, linear term of phi1, phi2
   /// Used by the update(s, dt) / continuous(s, z) overloads: constant bounds.
   PerturbationBounds<Scalar> bounds{};
   OutputLimits<Scalar> limits{};

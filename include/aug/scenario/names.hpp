@@ -68,11 +68,8 @@ struct EnumNames<CvodeIteration> {
       {{CvodeIteration::newton, "newton"}, {CvodeIteration::fixed_point, "fixed_point"}}};
 };
 template <>
-struct EnumNames<control::Algorithm> {
-  static constexpr NameList<control::Algorithm, 3> list{
-      {{control::Algorithm::stw, "stw"},
-       {control::Algorithm::generalized, "generalized"},
-       {control::Algorithm::variable_gain, "variable_gain"}}};
+struct EnumNames<control::Algorithm> {  // each algorithm's Params::name, from the list
+  static constexpr auto list = control::algorithm_names(control::AlgorithmList<double>{});
 };
 template <>
 struct EnumNames<control::OuterLaw> {
