@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "aug/scenario/names.hpp"
-#include "aug/scenario/run.hpp"
 #include "aug/version.hpp"
 #include "aug_sim_cli.hpp"
 #include "cli_parse.hpp"

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "aug/scenario/run.hpp"
 #include "csv_writer.hpp"
 #include "run_scenario.hpp"
 #include "uncertainty.hpp"

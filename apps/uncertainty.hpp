@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "aug/model/trim.hpp"
-#include "aug/scenario/run.hpp"
+#include "aug/scenario/run_outcome.hpp"
 #include "scenario/keys.hpp"
 #include "scenario/plant.hpp"
 #include "scenario_file.hpp"

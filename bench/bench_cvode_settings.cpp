@@ -42,10 +42,11 @@ Flown fly(const aug::sim::Scenario& sc) {
   f.theta.reserve(60002);
   f.r_p1.reserve(60002);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto out = aug::sim::run(sc, sc.cascades[0].name, [&](const aug::sim::TraceRow& r) {
-    f.theta.push_back(r.x[aug::state::theta]);
-    f.r_p1.push_back(r.x[aug::state::r_p1]);
-  });
+  const auto out =
+      aug::value_or_throw(aug::sim::run(sc, sc.cascades[0].name, [&](const aug::sim::TraceRow& r) {
+        f.theta.push_back(r.x[aug::state::theta]);
+        f.r_p1.push_back(r.x[aug::state::r_p1]);
+      }));
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.settling = out.metrics.theta_settling_time;
   f.ok = out.result.status == aug::sim::RunStatus::ok;

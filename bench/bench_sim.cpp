@@ -39,7 +39,7 @@ struct Setup {
 
 template <class Record>
 aug::sim::RunResult run(const Setup& s, std::size_t controller, Record&& record) {
-  return aug::sim::run(s.sc, s.sc.cascades[controller].name, record).result;
+  return aug::value_or_throw(aug::sim::run(s.sc, s.sc.cascades[controller].name, record)).result;
 }
 
 void scenario(benchmark::State& st, Mode mode, Integrator integrator, std::size_t controller,

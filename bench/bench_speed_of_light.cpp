@@ -42,7 +42,7 @@ struct LoopResult {
 LoopResult speed_of_light(const aug::sim::Scenario& sc, std::FILE* out, int thin) {
   using namespace aug;
   const GliderModel<double> model(sc.plant);
-  const sim::Manoeuvre m = sim::manoeuvre(sc, sim::RunTrims::of(sc));
+  const sim::Manoeuvre m = sim::manoeuvre(sc, value_or_throw(sim::RunTrims::of(sc)));
   GliderState<double> x = m.x0;
   const double theta_d = m.ref.pitch.theta_d, m_b_d = m.ref.buoyancy.m_b_d;
   const double Ts = sc.loop.sample_time, c1 = 0.8, k1 = 2.0, c_r = 10.0;
@@ -109,7 +109,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < reps; ++i) {  // interleaved
     t_sim.push_back(seconds([&] {
       rows = 0;
-      const auto o = aug::sim::run(sc, "stw", [&](const aug::sim::TraceRow&) { ++rows; });
+      const auto o =
+          aug::value_or_throw(aug::sim::run(sc, "stw", [&](const aug::sim::TraceRow&) { ++rows; }));
       ok = ok && o.result.status == aug::sim::RunStatus::ok;
     }));
     t_sol.push_back(seconds([&] { theta_sol = speed_of_light(sc, nullptr, 1).theta_end; }));

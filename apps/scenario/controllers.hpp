@@ -94,7 +94,8 @@ inline sim::SingleLoopSpec read_controller(Section s, const std::string& name,
 
 /// outer_law and its tables: [cascade.<name>.lqi] (weights of lqi and sliding),
 /// [cascade.<name>.sliding] (the super-twisting gains) or [cascade.<name>.pilot]. The lqi and
-/// sliding gains are designed for the run's outer sample time in sim::design_outer_law.
+/// sliding gains are designed for the run's outer sample time in sim::design_outer_law
+/// (aug/scenario/cascade_for_run.hpp).
 inline void read_outer_law(Section& s, sim::CascadeSpec& c) {
   auto& p = c.params;
   p.outer_law = s.choice("outer_law", control::OuterLaw::super_twisting);

@@ -20,7 +20,6 @@
 #include "../../apps/csv_writer.hpp"
 #include "../../apps/scenario_file.hpp"
 #include "../support/scratch.hpp"
-#include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
 
 namespace {

@@ -17,7 +17,6 @@
 
 #include "../support/sanitizer.hpp"
 #include "../support/scratch.hpp"
-#include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
 
 namespace {
@@ -140,6 +139,17 @@ TEST_CASE("scenario files: every shipped scenario parses and runs", "[apps][scen
       }
     }
   }
+}
+
+TEST_CASE("scenario runs: a refusal of the runner reaches the apps as its message",
+          "[apps][scenario]") {
+  auto sc = read_scenario_file(kScenarios / "nominal.toml");
+  const auto none = [](const aug::sim::TraceRow&) {};
+  CHECK_THROWS_WITH(aug::apps::run_scenario(sc, "no_such", none), "no controller 'no_such'");
+  sc.cascades.front().outer_sample_time = 1.5 * sc.loop.sample_time;
+  CHECK_THROWS_WITH(
+      aug::apps::run_scenario(sc, sc.cascades.front().name, none),
+      Catch::StartsWith("cascade." + sc.cascades.front().name + ".outer_sample_time = "));
 }
 
 TEST_CASE("scenario files: the shipped files say what the paper says", "[apps][scenario]") {

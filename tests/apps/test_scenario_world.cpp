@@ -11,7 +11,6 @@
 
 #include "../../apps/scenario_file.hpp"
 #include "../support/scratch.hpp"
-#include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
 
 namespace {

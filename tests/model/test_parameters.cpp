@@ -70,6 +70,21 @@ TEST_CASE("hydrodynamic coefficients are checked", "[model][parameters]") {
   CHECK_THROWS_AS(aug::value_or_throw(model), aug::InvalidArgument);
 }
 
+TEST_CASE("Expected: a value, or a Failure whose message the apps' boundary throws", "[core]") {
+  aug::Expected<int> ok = 3;
+  REQUIRE(ok.ok());
+  CHECK(ok.value() == 3);
+  CHECK(aug::value_or_throw(std::move(ok)) == 3);
+
+  GliderParameters<double> p;
+  p.hydro.K_L = 0;
+  const auto refused = aug::Expected<int>::from(p.validate().error(), "plant: ");
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().rfind("plant: K_L = 0: ", 0) == 0);
+  CHECK_THROWS_WITH(aug::value_or_throw(aug::Expected<int>(refused)),
+                    Catch::StartsWith("plant: K_L = 0"));
+}
+
 TEST_CASE("r_p3 = 0 is a valid plant (the pitch law refuses it, not the model)", "[model]") {
   GliderParameters<double> p;
   p.r_p3 = 0;

@@ -13,8 +13,10 @@ aug_add_catch_test(aug_tests_sim ${aug_sim_test_sources} SANITIZE LIBS ${aug_sim
 if(TARGET aug::cvode)
   target_compile_definitions(aug_tests_sim PRIVATE AUG_TEST_WITH_CVODE=1)
 endif()
-if(TARGET aug::cvode)
+# Flies the runner as the apps do (aug_scenario_run: the simulation compiled once).
+if(TARGET aug::cvode AND TARGET aug_scenario_run)
   aug_add_catch_test(aug_tests_sim_no_alloc test_no_alloc_sim.cpp
-                     ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS aug::cvode)
+                     ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+                     LIBS aug::cvode aug_scenario_run)
 endif()
 aug_add_catch_test(aug_tests_sim_flight test_prescribed_flight.cpp SANITIZE)

@@ -4,7 +4,8 @@
 // counting versions and, on glibc without AddressSanitizer, also malloc/calloc/realloc (SUNDIALS
 // is C and allocates with malloc, which a counting operator new never sees). Everything a run
 // needs (scenario, controller, trace vector, CVODE stepper) is set up before counting starts;
-// only the closed loop inside sim::run is counted.
+// only the closed loop inside sim::run is counted (flown through apps::run_scenario, as aug_sim
+// flies it: a std::function call per row, which allocates nothing).
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -14,10 +15,10 @@
 #include "aug/control/cascade_presets.hpp"
 #include "aug/control/paper_gains.hpp"
 #include "aug/model/trim.hpp"
-#include "aug/scenario/run.hpp"
 #include "aug/world/glider_plant.hpp"
 
 #include "../support/allocation_counter.hpp"
+#include "run_scenario.hpp"
 
 const bool kCountsMalloc = aug::test::counts_malloc();
 
@@ -73,7 +74,7 @@ Run run_counted(const aug::sim::Scenario& sc) {
   Run run;
   Allocations first{}, last{};
   aug::test::start_counting();
-  const auto out = aug::sim::run(sc, sc.controller_names().front(), [&](const TraceRow&) {
+  const auto out = aug::apps::run_scenario(sc, sc.controller_names().front(), [&](const TraceRow&) {
     (run.rows == 0 ? first : last) = aug::test::current_count();
     ++run.rows;
   });
