@@ -25,14 +25,19 @@ target_precompile_headers(aug_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
 set(AUG_SANITIZER_PROGRAMS aug_sim aug_trim)
 set_property(GLOBAL PROPERTY aug_sanitizer_targets "")
 
-# aug_add_catch_test(<name> <sources...> [SANITIZE] [LIBS <targets...>])
+# aug_add_catch_test(<name> <sources...> [SANITIZE] [UNITY] [LIBS <targets...>])
 # SANITIZE: part of the sanitizer suite.
+# UNITY: the sources compiled as one translation unit, for files that instantiate the same
+# templates (each file's code in its own namespace, so their helpers do not clash).
 function(aug_add_catch_test name)
-  cmake_parse_arguments(ARG "SANITIZE" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SANITIZE;UNITY" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} $<TARGET_OBJECTS:aug_catch_main>)
   target_link_libraries(${name} PRIVATE aug::aug Catch2::Catch2 aug_project_options ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE AUG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_precompile_headers(${name} REUSE_FROM aug_test_pch)
+  if(ARG_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   foreach(src ${ARG_UNPARSED_ARGUMENTS})
     get_filename_component(path ${src} ABSOLUTE)
     file(STRINGS ${path} configures REGEX "^#define (EIGEN|CATCH)_")

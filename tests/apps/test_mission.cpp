@@ -15,7 +15,6 @@
 #include "../../apps/scenario_file.hpp"
 #include "../support/sanitizer.hpp"
 #include "../support/scratch.hpp"
-#include "aug/scenario/run.hpp"
 #include "run_scenario.hpp"
 
 namespace {
@@ -133,14 +132,22 @@ void check_sawtooth(aug::sim::Integrator integrator, const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("the 5-yo sawtooth completes with STW and VGSTW (RK4)", "[apps][mission]") {
-  for (const char* name : {"stw", "vgstw"})
-    check_sawtooth(aug::sim::Integrator::rk4, name);
+// One test per controller and integrator: ctest runs them side by side (the CVODE ones are the
+// longest of the suite).
+TEST_CASE("the 5-yo sawtooth completes with STW (RK4)", "[apps][mission]") {
+  check_sawtooth(aug::sim::Integrator::rk4, "stw");
 }
 
-TEST_CASE("the 5-yo sawtooth completes with STW and VGSTW (CVODE)", "[apps][mission][cvode]") {
-  for (const char* name : {"stw", "vgstw"})
-    check_sawtooth(aug::sim::Integrator::cvode, name);
+TEST_CASE("the 5-yo sawtooth completes with VGSTW (RK4)", "[apps][mission]") {
+  check_sawtooth(aug::sim::Integrator::rk4, "vgstw");
+}
+
+TEST_CASE("the 5-yo sawtooth completes with STW (CVODE)", "[apps][mission][cvode]") {
+  check_sawtooth(aug::sim::Integrator::cvode, "stw");
+}
+
+TEST_CASE("the 5-yo sawtooth completes with VGSTW (CVODE)", "[apps][mission][cvode]") {
+  check_sawtooth(aug::sim::Integrator::cvode, "vgstw");
 }
 
 TEST_CASE("the mission's legs switch on the true depth, at the band's edges", "[apps][mission]") {

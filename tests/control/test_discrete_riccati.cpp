@@ -12,6 +12,9 @@
 using namespace aug;
 using namespace aug::control;
 
+// Own namespace: the executable is a unity build (tests/control/CMakeLists.txt).
+namespace test_discrete_riccati {
+
 namespace {
 template <class S, int R, int C>
 double rel_diff(const Eigen::Matrix<S, R, C>& a, const Eigen::Matrix<double, R, C>& b) {
@@ -116,3 +119,5 @@ TEST_CASE("DARE: refused cases name the reason", "[dare]") {
     CHECK(std::string(solve_discrete_riccati<double, 2, 1>(An, B, Q, R).error().field) == "A");
   }
 }
+
+}  // namespace test_discrete_riccati

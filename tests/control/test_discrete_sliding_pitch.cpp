@@ -18,6 +18,9 @@
 using namespace aug;
 using namespace aug::control;
 
+// Own namespace: the executable is a unity build (tests/control/CMakeLists.txt).
+namespace test_discrete_sliding_pitch {
+
 namespace {
 
 constexpr double deg = 3.14159265358979323846 / 180.0;
@@ -447,3 +450,5 @@ TEST_CASE("discrete sliding on the nonlinear glider: dive to climb at T = 1 s an
     if (c.T == 4.0) CHECK(f.settle < g.settle);
   }
 }
+
+}  // namespace test_discrete_sliding_pitch

@@ -13,6 +13,9 @@
 using namespace aug;
 using namespace aug::control;
 
+// Own namespace: the executable is a unity build (tests/control/CMakeLists.txt).
+namespace test_holding_law {
+
 namespace {
 
 constexpr double deg = 3.14159265358979323846 / 180.0;
@@ -247,3 +250,5 @@ TEST_CASE("pump volume law: on beyond the hysteresis, lands on the setpoint, ign
   REQUIRE_FALSE(refused.ok());
   CHECK(std::string(refused.error().field) == "hysteresis");
 }
+
+}  // namespace test_holding_law

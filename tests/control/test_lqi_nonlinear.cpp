@@ -16,6 +16,9 @@
 using namespace aug;
 using namespace aug::control;
 
+// Own namespace: the executable is a unity build (tests/control/CMakeLists.txt).
+namespace test_lqi_nonlinear {
+
 namespace {
 constexpr double deg = 3.14159265358979323846 / 180.0;
 
@@ -94,3 +97,5 @@ TEST_CASE("LQI on the nonlinear glider: dive to climb at T = 1 s and 4 s", "[lqi
     CHECK(f.final_r_p1 == Approx(to.r_p1).margin(1e-5));
   }
 }
+
+}  // namespace test_lqi_nonlinear

@@ -15,6 +15,9 @@
 using namespace aug;
 using namespace aug::control;
 
+// Own namespace: the executable is a unity build (tests/control/CMakeLists.txt).
+namespace test_lqi_pitch {
+
 namespace {
 
 constexpr double deg = 3.14159265358979323846 / 180.0;
@@ -347,3 +350,5 @@ TEST_CASE("LQI: float and double", "[lqi]") {
     CHECK(sf.final_error < 1e-5 * deg + 1e-6);  // float's resolution of theta near 0.4 rad
   }
 }
+
+}  // namespace test_lqi_pitch

@@ -13,6 +13,9 @@
 using namespace aug;
 using namespace aug::control;
 
+// Own namespace: the executable is a unity build (tests/control/CMakeLists.txt).
+namespace test_pilot_pitch {
+
 namespace {
 constexpr double deg = 3.14159265358979323846 / 180.0;
 constexpr double inch = 0.0254;
@@ -163,3 +166,5 @@ TEST_CASE("pilot: refused input and parameters", "[pilot]") {
   p.theta_max = 2.0;
   CHECK(std::string(p.validate().error().field) == "theta_max");
 }
+
+}  // namespace test_pilot_pitch

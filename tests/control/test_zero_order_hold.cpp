@@ -10,6 +10,9 @@
 
 using namespace aug;
 
+// Own namespace: the executable is a unity build (tests/control/CMakeLists.txt).
+namespace test_zero_order_hold {
+
 namespace {
 template <class S, int R, int C>
 double max_abs_diff(const Eigen::Matrix<S, R, C>& a, const Eigen::Matrix<double, R, C>& b) {
@@ -120,3 +123,5 @@ TEST_CASE("zero-order hold and the exponential refuse bad input", "[zoh]") {
   const auto over = matrix_exponential<double, 2>(Eigen::Matrix2d::Identity() * 1000.0);
   CHECK_FALSE(over.ok());
 }
+
+}  // namespace test_zero_order_hold

@@ -8,11 +8,13 @@
 # which ctest only learns when it runs, exist when the file is read.
 set(aug_costs
     "aug_tests_apps:no shipped scenario flies above the sea surface" 30
-    "aug_tests_apps:the 5-yo sawtooth completes with STW and VGSTW (CVODE)" 55
+    "aug_tests_apps:the 5-yo sawtooth completes with STW (CVODE)" 30
+    "aug_tests_apps:the 5-yo sawtooth completes with VGSTW (CVODE)" 30
     "fuzz_scenario_reader" 55
     "tools_plot_traces" 40
     "aug_tests_apps:the sheared-current sawtooth: drift over ground, glide through the water" 10
-    "aug_tests_apps:the 5-yo sawtooth completes with STW and VGSTW (RK4)" 10
+    "aug_tests_apps:the 5-yo sawtooth completes with STW (RK4)" 5
+    "aug_tests_apps:the 5-yo sawtooth completes with VGSTW (RK4)" 5
     "format_check" 20
     "apps_reference_metrics" 10
     "aug_tests_apps:model mismatch: 20 seeded plants, every hydrodynamic coefficient +-30 % and the added masses +-20 % in the plant only, fly the shipped manoeuvres" 10
