@@ -67,14 +67,11 @@ struct LoopOptions {
   }
 };
 
-/// ok: completed; envelope: left the model's valid region; solver: the integrator failed;
-/// saturated: completed, but an actuator sat at its limit too long and (a single manoeuvre) the
-/// pitch is off target: out of authority (sim::run);
-/// stalled: completed, but the speed through the water fell below the stall speed too long;
-/// off_target: completed, but the pitch never settled on its target or ended farther from it
-/// than the scenario's tolerance (sim::run; a single manoeuvre, not a mission);
-/// low_margin: completed within spec, but a sliding loop uses most of its actuator's authority in
-/// the steady window (Metrics::margin_peak above sim::kMarginWarning): a warning.
+/// How a run ended. simulate() sets the first three: ok (completed), envelope (left the plant's
+/// valid region), solver (the integrator failed). The others are verdicts a runner gives a
+/// completed run on its metrics (the glider's: judge() in aug/scenario/run_outcome.hpp):
+/// saturated (out of authority), stalled (too slow too long), off_target (never on its target),
+/// low_margin (in spec, but with little authority left: a warning).
 enum class RunStatus { ok, envelope, solver, saturated, stalled, off_target, low_margin };
 
 struct RunResult {
