@@ -78,9 +78,7 @@ double* gain_of(control::CascadeParams<double>& p, const std::string& key) {
   const std::string loop = key.substr(0, dot), k = key.substr(dot + 1);
   for (const auto& l : keys::kCascadeLoops) {
     if (loop != l.key) continue;
-    control::AlgorithmParams<double>& a = l.of(p);
-    const auto* row = keys::algorithm_gain(a.kind, k);
-    return row ? &row->of(a) : nullptr;
+    return keys::algorithm_gain(l.of(p), k, true);
   }
   return nullptr;
 }

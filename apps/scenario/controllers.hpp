@@ -42,9 +42,9 @@ inline AlgorithmParams read_algorithm(Section s, control::Algorithm kind,
   a.kind = kind;
   disc = s.choice("discretisation", disc);  // a loop may override its table's discretisation
   const double z_max = s.positive("z_max", std::numeric_limits<double>::infinity());
-  for (const AlgorithmKey& r : kAlgorithmKeys)
-    if (r.kind == kind) s.read(r.k, a);
   control::visit_params(a, [&](auto& params) {
+    for (const auto& g : std::decay_t<decltype(params)>::gain_fields())
+      s.read(gain_key(g), params);
     params.discretisation = disc;
     params.limits.z_max = z_max;
   });
@@ -52,12 +52,8 @@ inline AlgorithmParams read_algorithm(Section s, control::Algorithm kind,
     s.read_all(kBoundKeys, *bounds);
     if (const Status bs = bounds->validate(); !bs) s.fail(bs.error(), kBoundKeys);
   }
-  if (const Status st = a.validate(); !st) {
-    for (const AlgorithmKey& r : kAlgorithmKeys)
-      if (r.kind == kind && st.error().field == std::string(r.k.field))
-        s.fail(r.k.key, to_message(st.error()));
-    s.fail(st.error().field, to_message(st.error()));  // z_max, the limits: the names are keys
-  }
+  // The gains' names are their keys (gain_fields()), as are z_max's and the limits'.
+  if (const Status st = a.validate(); !st) s.fail(st.error().field, to_message(st.error()));
   s.done();
   return a;
 }

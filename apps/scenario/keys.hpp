@@ -5,6 +5,8 @@
 // and map a validator's error back through them, so an error names the key the user wrote.
 
 #include <limits>
+#include <string>
+#include <type_traits>
 
 #include "../toml_section.hpp"
 #include "aug/scenario/scenario.hpp"
@@ -193,25 +195,6 @@ inline constexpr LoopKey kCascadeLoops[] = {
     {"buoyancy", [](CascadeParams& p) -> AlgorithmParams& { return p.buoyancy.algorithm; }},
 };
 
-/// One loop's algorithm gains, by algorithm; z_max and discretisation are every algorithm's.
-struct AlgorithmKey {
-  control::Algorithm kind;
-  Key<AlgorithmParams> k;
-};
-inline constexpr AlgorithmKey kAlgorithmKeys[] = {
-    {control::Algorithm::stw, {"k1", "k1", [](auto& a) -> double& { return a.stw.k1; }, Read::required_positive, 1, true}},
-    {control::Algorithm::stw, {"k2", "k2", [](auto& a) -> double& { return a.stw.k2; }, Read::required_positive, 1, true}},
-    {control::Algorithm::generalized, {"k1", "k1", [](auto& a) -> double& { return a.generalized.k1; }, Read::required_positive, 1, true}},
-    {control::Algorithm::generalized, {"k2", "k2", [](auto& a) -> double& { return a.generalized.k2; }, Read::required_positive, 1, true}},
-    {control::Algorithm::generalized, {"k3", "k3", [](auto& a) -> double& { return a.generalized.k3; }, Read::nonnegative, 1, true}},
-    {control::Algorithm::variable_gain, {"beta", "beta", [](auto& a) -> double& { return a.variable_gain.beta; }, Read::required_positive, 1, true}},
-    {control::Algorithm::variable_gain, {"epsilon", "epsilon", [](auto& a) -> double& { return a.variable_gain.epsilon; }, Read::required_positive, 1, true}},
-    {control::Algorithm::variable_gain, {"delta", "delta", [](auto& a) -> double& { return a.variable_gain.delta; }, Read::required_positive, 1, true}},
-    {control::Algorithm::variable_gain, {"k3", "k3", [](auto& a) -> double& { return a.variable_gain.k3; }, Read::number, 1, true}},
-    {control::Algorithm::variable_gain, {"g1", "g1", [](auto& a) -> double& { return a.variable_gain.bounds.g1; }}},
-    {control::Algorithm::variable_gain, {"g2", "g2", [](auto& a) -> double& { return a.variable_gain.bounds.g2; }}},
-};
-
 /// A variable_gain loop's state-dependent bounds (DisturbanceBoundModel).
 inline constexpr Key<control::DisturbanceBoundModel<double>> kBoundKeys[] = {
     {"g1_theta", "g1_theta", [](auto& b) -> double& { return b.g1_theta; }},
@@ -224,11 +207,26 @@ inline constexpr Key<control::DisturbanceBoundModel<double>> kBoundKeys[] = {
 
 // clang-format on
 
-/// The gain `key` of a loop whose algorithm is `kind` (nullptr: no such gain).
-inline const Key<AlgorithmParams>* algorithm_gain(control::Algorithm kind, const std::string& key) {
-  for (const AlgorithmKey& r : kAlgorithmKeys)
-    if (r.kind == kind && r.k.gain && key == r.k.key) return &r.k;
-  return nullptr;
+/// A loop's gains are its algorithm's (each Params' gain_fields(), aug/control/gain_field.hpp):
+/// the row of one, as the reader reads it.
+template <class Params>
+Key<Params> gain_key(const control::GainField<Params>& g) {
+  const Read read = g.rule == control::GainRule::required_positive ? Read::required_positive
+                    : g.rule == control::GainRule::non_negative    ? Read::nonnegative
+                                                                   : Read::number;
+  return {g.name, g.name, g.of, read, 1, g.tunable};
+}
+
+/// Where gain `key` of a loop's active algorithm lives (nullptr: that algorithm has no such
+/// gain; tunable_only: none a tuner may not vary).
+inline double* algorithm_gain(AlgorithmParams& a, const std::string& key,
+                              bool tunable_only = false) {
+  double* found = nullptr;
+  control::visit_params(a, [&](auto& params) {
+    for (const auto& g : std::decay_t<decltype(params)>::gain_fields())
+      if (key == g.name && (g.tunable || !tunable_only)) found = &g.of(params);
+  });
+  return found;
 }
 
 }  // namespace aug::apps::scenario

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstring>
 #include <limits>
+#include <string>
 #include <type_traits>
 
 #include "aug/control/super_twisting_algorithm.hpp"
@@ -123,6 +124,29 @@ TEMPLATE_LIST_TEST_CASE("Every algorithm of the list: validate, create, update, 
     CHECK(visits == 1);
     CHECK(E::params(v).limits.z_max == Scalar(0.5));
     CHECK(v.stw.limits.z_max == (E::kind == Algorithm::stw ? Scalar(0.5) : a.stw.limits.z_max));
+  }
+
+  // gain_fields: distinct names, each reaching its own field, refused by validate() under its
+  // own name when it breaks its rule (the reader maps validate()'s errors to keys by them).
+  {
+    const auto fields = P::gain_fields();
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const auto& g = fields[i];
+      INFO(P::name << " gain " << g.name);
+      CHECK(std::strlen(g.name) > 0);
+      for (std::size_t j = 0; j < i; ++j)
+        CHECK(std::strcmp(g.name, fields[j].name) != 0);
+      P p = sample_params<P, Scalar>();
+      g.of(p) = Scalar(0.25);
+      CHECK(g.of(p) == Scalar(0.25));
+      for (std::size_t j = 0; j < fields.size(); ++j)
+        if (j != i) CHECK(fields[j].of(p) == fields[j].of(E::params(a)));
+      if (g.rule == aug::control::GainRule::number) continue;
+      g.of(p) = g.rule == aug::control::GainRule::required_positive ? Scalar(0) : Scalar(-1);
+      const auto st = p.validate();
+      REQUIRE_FALSE(st.ok());
+      CHECK(std::string(st.error().field) == g.name);
+    }
   }
 
   // create: the chosen algorithm, and only it, is active.

@@ -6,6 +6,7 @@
 //   v = -k1 phi1(s) + z,   z_dot = -k2 phi2(s),
 //   phi1 = |s|^(1/2) sign(s) + k3 s,   phi2 = (1/2) sign(s) + (3/2) k3 |s|^(1/2) sign(s) + k3^2 s.
 
+#include <array>
 #include <string_view>
 
 #include "aug/control/output_limits.hpp"
@@ -31,6 +32,13 @@ struct GeneralizedSuperTwistingParams {
     if (st) st = detail::check_non_negative("k3", k3);
     if (st) st = limits.validate();
     return st;
+  }
+
+  static constexpr std::array<GainField<GeneralizedSuperTwistingParams>, 3> gain_fields() noexcept {
+    using P = GeneralizedSuperTwistingParams;
+    return {{{"k1", [](P& p) -> Scalar& { return p.k1; }, GainRule::required_positive},
+             {"k2", [](P& p) -> Scalar& { return p.k2; }, GainRule::required_positive},
+             {"k3", [](P& p) -> Scalar& { return p.k3; }, GainRule::non_negative}}};
   }
 
   detail::GeneralizedGains<Scalar> gains() const noexcept { return {k1, k2, k3}; }

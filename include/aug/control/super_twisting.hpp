@@ -3,9 +3,11 @@
 // Classic super-twisting algorithm, STW (Levant 1993; paper Eqs. 41-42 with p = 1/2):
 //   v = -k1 |s|^(1/2) sign(s) + z,   z_dot = -k2 sign(s),   for  s_dot = v + d(t), |d_dot| <= L.
 
+#include <array>
 #include <cmath>
 #include <string_view>
 
+#include "aug/control/gain_field.hpp"
 #include "aug/control/output_limits.hpp"
 #include "aug/control/super_twisting_state.hpp"
 #include "aug/core/result.hpp"
@@ -26,6 +28,13 @@ struct SuperTwistingParams {
     if (st) st = detail::check_positive("k2", k2);
     if (st) st = limits.validate();
     return st;
+  }
+
+  static constexpr std::array<GainField<SuperTwistingParams>, 2> gain_fields() noexcept {
+    return {{{"k1", [](SuperTwistingParams& p) -> Scalar& { return p.k1; },
+              GainRule::required_positive},
+             {"k2", [](SuperTwistingParams& p) -> Scalar& { return p.k2; },
+              GainRule::required_positive}}};
   }
 
   /// The generalised form with k3 = 0: phi2 = sign/2 there, so the gain on phi2 is 2 k2.

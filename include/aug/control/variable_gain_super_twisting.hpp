@@ -13,8 +13,10 @@
 // [-2 epsilon, 1]], a strict Lyapunov function. The gains are evaluated at every sample and z
 // integrates k2(t,x) phi2(s) (not k2 times the integral of phi2).
 
+#include <array>
 #include <string_view>
 
+#include "aug/control/gain_field.hpp"
 #include "aug/control/output_limits.hpp"
 #include "aug/control/super_twisting_state.hpp"
 #include "aug/core/result.hpp"
@@ -40,8 +42,9 @@ struct VariableGains {
   Scalar k2{};
 };
 
-template <class Scalar>
+template <class Scalar_>
 struct VariableGainSuperTwistingParams {
+  using Scalar = Scalar_;
   static constexpr std::string_view name = "variable_gain";  ///< as SuperTwistingParams::name
   Scalar beta{};                                             ///< > 0
   Scalar epsilon{};                                          ///< > 0
@@ -60,6 +63,17 @@ struct VariableGainSuperTwistingParams {
     if (st) st = bounds.validate();
     if (st) st = limits.validate();
     return st;
+  }
+
+  static constexpr std::array<GainField<VariableGainSuperTwistingParams>, 6>
+  gain_fields() noexcept {
+    using P = VariableGainSuperTwistingParams;
+    return {{{"beta", [](P& p) -> Scalar& { return p.beta; }, GainRule::required_positive},
+             {"epsilon", [](P& p) -> Scalar& { return p.epsilon; }, GainRule::required_positive},
+             {"delta", [](P& p) -> Scalar& { return p.delta; }, GainRule::required_positive},
+             {"k3", [](P& p) -> Scalar& { return p.k3; }, GainRule::number},
+             {"g1", [](P& p) -> Scalar& { return p.bounds.g1; }, GainRule::number, false},
+             {"g2", [](P& p) -> Scalar& { return p.bounds.g2; }, GainRule::number, false}}};
   }
 
   /// k1(t,x), k2(t,x) for the current bounds (formulas above). Bounds are not checked here.
