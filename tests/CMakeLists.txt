@@ -8,6 +8,11 @@ target_link_libraries(aug_catch_main PUBLIC Catch2::Catch2 aug_project_options)
 # Catch2's runner (not the code under test) at -O1: half the compile time of -O3 (30 s of CPU),
 # and the run time of the suite is in the tests' own translation units.
 set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+# Nor is it sanitized: the runtime still checks every test's code and heap, and the runner
+# compiles in half the time (34 -> 16 s with clang++ 14).
+if(AUG_SANITIZE)
+  set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O1;-fno-sanitize=all")
+endif()
 
 # One precompiled header (Catch2 and Eigen, ~2.7 s of parsing per file) built once per build and
 # reused by every test executable: compile options must match, hence the same link interface.
