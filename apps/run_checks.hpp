@@ -73,13 +73,13 @@ inline void check_trace_size(const std::filesystem::path& file, const sim::Scena
 }
 
 /// Refuses two runs of one command line that would write the same trace file (two scenario files
-/// with the same stem, or one file given twice), naming both files.
+/// with the same stem, or one file given twice), naming both files. traces[i]: the trace names of
+/// files[i].
 inline void check_distinct_outputs(const std::vector<std::filesystem::path>& files,
-                                   const std::vector<sim::Scenario>& scenarios) {
+                                   const std::vector<std::vector<std::string>>& traces) {
   std::map<std::string, std::filesystem::path> writer;  // trace file name -> scenario file
-  for (std::size_t i = 0; i < scenarios.size() && i < files.size(); ++i) {
-    for (const std::string& ctrl : scenarios[i].controller_names()) {
-      const std::string name = scenarios[i].name + "_" + ctrl + ".csv";
+  for (std::size_t i = 0; i < traces.size() && i < files.size(); ++i) {
+    for (const std::string& name : traces[i]) {
       const auto [it, fresh] = writer.emplace(name, files[i]);
       if (fresh) continue;
       std::error_code ec;

@@ -30,19 +30,6 @@ namespace aug::apps {
 
 using scenario::kMaxRk4Substeps;
 
-/// The TOML of a scenario file; ScenarioError for a file the reader refuses before parsing (a
-/// directory, a device, over 1 MB, nested too deep for the parser) or malformed TOML.
-inline toml::table parse_scenario_toml(const std::string& file) {
-  try {
-    return toml::parse(read_scenario_text(file), file);
-  } catch (const ScenarioInputError& e) {
-    throw ScenarioError(e.what());
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(file + ": line " + std::to_string(e.source().begin.line) +
-                        ": malformed TOML: " + std::string(e.description()));
-  }
-}
-
 /// Reads and checks a scenario file. The scenario's name is the file's stem. The order of the
 /// sections is the order their checks need (and so which of two errors is reported).
 inline sim::Scenario read_scenario_file(const std::filesystem::path& path) {

@@ -18,6 +18,7 @@
 #include "aug/core/error_message.hpp"
 #include "aug/core/result.hpp"
 #include "aug/scenario/names.hpp"
+#include "scenario_input.hpp"
 
 namespace aug::apps {
 
@@ -245,5 +246,18 @@ class Section {
   std::set<std::string> used_;
   const Section* absent_ = nullptr;
 };
+
+/// The TOML of a scenario file; ScenarioError for a file the reader refuses before parsing (a
+/// directory, a device, over 1 MB, nested too deep for the parser) or malformed TOML.
+inline toml::table parse_scenario_toml(const std::string& file) {
+  try {
+    return toml::parse(read_scenario_text(file), file);
+  } catch (const ScenarioInputError& e) {
+    throw ScenarioError(e.what());
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(file + ": line " + std::to_string(e.source().begin.line) +
+                        ": malformed TOML: " + std::string(e.description()));
+  }
+}
 
 }  // namespace aug::apps

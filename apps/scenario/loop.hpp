@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The top-level keys (thin, pitch_tolerance_deg, duration, sample times, mode, integrator,
-// rk4_substeps), [cvode], and the checks of the whole loop once every section is read.
+// The top-level keys (plant_type, thin, pitch_tolerance_deg, duration, sample times, mode,
+// integrator, rk4_substeps), [cvode], and the checks of the whole loop once every section is read.
 
 #include <limits>
 
@@ -16,6 +16,9 @@ inline constexpr long kMaxRk4Substeps = 1000;
 
 inline void read_loop(Section& top, sim::Scenario& sc) {
   sc.description = top.text("description", "");
+  // The plant aug_sim flies the file with (apps/sim_main.hpp); this reader is the glider's.
+  if (const std::string p = top.text("plant_type", "glider"); p != "glider")
+    top.fail("plant_type", "the glider's reader reads only \"glider\" files, got '" + p + "'");
   if (top.has("thin")) sc.thin = static_cast<int>(top.whole("thin", 1, 1, 1000000));
   if (top.has("pitch_tolerance_deg")) {
     const double tol = top.positive("pitch_tolerance_deg", 0.1);
