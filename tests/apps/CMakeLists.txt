@@ -117,6 +117,40 @@ if(TARGET aug_sim)
     STDERR "unknown_key\\.toml: key 'durration' \\(line 3\\): unknown key"
     COMMAND ${sim} --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures/unknown_key.toml
             --out ${sim_scratch}/usage)
+  # A second plant through aug_sim's runner: aug_sim_pendulum registers the glider and the
+  # pendulum (pendulum_app.hpp; docs/development.md "Adding a plant").
+  find_package(CLI11 CONFIG REQUIRED)
+  find_package(Threads REQUIRED)
+  add_executable(aug_sim_pendulum aug_sim_pendulum.cpp)
+  target_link_libraries(aug_sim_pendulum PRIVATE aug_scenario_run CLI11::CLI11
+                                                 tomlplusplus::tomlplusplus Threads::Threads
+                                                 aug_project_options)
+  target_compile_definitions(
+    aug_sim_pendulum PRIVATE AUG_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios"
+                             AUG_INSTALL_SCENARIO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aug/scenarios")
+  set(sim_pendulum $<TARGET_FILE:aug_sim_pendulum>)
+  set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fixtures)
+  add_test(NAME apps_sim_pendulum_outputs
+           COMMAND ${CMAKE_COMMAND} -DAUG_SIM=${sim_pendulum} -DWORK=${sim_scratch}/pendulum
+                   -DFIXTURE=${fixtures}/pendulum.toml
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/PendulumOutputs.cmake)
+  aug_add_cli_test(apps_sim_pendulum_flies_glider EXIT 0
+    STDOUT "(^|\n)nominal +cascade +stw .*traces and metrics\\.csv written to"
+    COMMAND ${sim_pendulum} --scenario nominal --duration 1 --out ${sim_scratch}/pendulum_glider)
+  aug_add_cli_test(apps_sim_pendulum_unknown_plant EXIT 2
+    STDERR "unknown_plant\\.toml: key 'plant_type' \\(line 1\\): unknown plant 'x' \\(known: glider, pendulum\\)"
+    COMMAND ${sim_pendulum} --scenario ${fixtures}/unknown_plant.toml --out ${sim_scratch}/usage)
+  aug_add_cli_test(apps_sim_pendulum_wrong_type EXIT 2
+    STDERR "pendulum_wrong_type\\.toml: key 'sample_time' \\(line 4\\): expected a number, got a string"
+    COMMAND ${sim_pendulum} --scenario ${fixtures}/pendulum_wrong_type.toml --out ${sim_scratch}/usage)
+  aug_add_cli_test(apps_sim_pendulum_glider_option EXIT 2
+    STDERR "pendulum\\.toml: --structure does not apply to plant pendulum"
+    COMMAND ${sim_pendulum} --scenario ${fixtures}/pendulum.toml --structure paper
+            --out ${sim_scratch}/usage)
+  # aug_sim registers the glider only.
+  aug_add_cli_test(apps_sim_plant_not_registered EXIT 2
+    STDERR "pendulum\\.toml: key 'plant_type' \\(line 3\\): unknown plant 'pendulum' \\(known: glider\\)"
+    COMMAND ${sim} --scenario ${fixtures}/pendulum.toml --out ${sim_scratch}/usage)
   # aug_mc: determinism over threads and shards, resume, refusals (monte_carlo.py).
   aug_add_catch_test(aug_tests_uncertainty test_uncertainty.cpp SANITIZE
                      LIBS aug_scenario_run tomlplusplus::tomlplusplus)
