@@ -147,6 +147,16 @@ if(TARGET aug_sim)
     STDERR "pendulum\\.toml: --structure does not apply to plant pendulum"
     COMMAND ${sim_pendulum} --scenario ${fixtures}/pendulum.toml --structure paper
             --out ${sim_scratch}/usage)
+  # The glider's reader accepts plant_type = "glider" and refuses another plant's file (aug_mc).
+  aug_add_cli_test(apps_sim_plant_type_glider EXIT 0
+    STDOUT "(^|\n)plant_type_glider +paper +stw "
+    COMMAND ${sim} --scenario ${fixtures}/plant_type_glider.toml --out ${sim_scratch}/plant_type)
+  if(TARGET aug_mc)
+    aug_add_cli_test(apps_mc_plant_type_pendulum EXIT 2
+      STDERR "pendulum\\.toml: key 'plant_type' \\(line 3\\): the glider's reader reads only \"glider\" files, got 'pendulum'"
+      COMMAND $<TARGET_FILE:aug_mc> --scenario ${fixtures}/pendulum.toml --draws 1
+              --out ${sim_scratch}/usage_mc)
+  endif()
   # aug_sim registers the glider only.
   aug_add_cli_test(apps_sim_plant_not_registered EXIT 2
     STDERR "pendulum\\.toml: key 'plant_type' \\(line 3\\): unknown plant 'pendulum' \\(known: glider\\)"

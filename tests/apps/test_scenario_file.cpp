@@ -631,14 +631,6 @@ TEST_CASE("scenario files: outer_sample_time is a whole multiple of sample_time"
                         ": key 'outer_sample_time' (line 1): must be > 0"));
 }
 
-TEST_CASE("scenario files: plant_type is the glider's or absent", "[apps][scenario][plant]") {
-  CHECK(error_reading(minimal_with_top("plant_type = \"glider\"")).empty());
-  const auto p = minimal_with_top("plant_type = \"pendulum\"");
-  CHECK(error_reading(p) == p.string() +
-                                ": key 'plant_type' (line 1): the glider's reader reads only "
-                                "\"glider\" files, got 'pendulum'");
-}
-
 TEST_CASE("closed loop: the 4 Hz autopilot design flies the three scenarios",
           "[apps][scenario][multirate]") {
   // RK4, 60 s, outer loops at 0.25 s and the mass loop at 1 ms: every cascade of the three
