@@ -10,10 +10,17 @@ install(TARGETS aug_trim aug_linearize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDI
 if(AUG_WITH_SUNDIALS)
   find_package(tomlplusplus REQUIRED)
   find_package(Threads REQUIRED)
-  # The simulation compiled once for the apps and the scenario tests (run_scenario.hpp says why).
+  # The scenario reader compiled once (scenario_file.hpp says why).
+  add_library(aug_scenario_reader STATIC scenario_file.cpp)
+  target_include_directories(aug_scenario_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(aug_scenario_reader PUBLIC aug::aug tomlplusplus::tomlplusplus
+                                            PRIVATE aug_project_options)
+  # The simulation compiled once for the apps and the scenario tests (run_scenario.hpp says why);
+  # whatever flies scenarios also reads them, so it brings the reader.
   add_library(aug_scenario_run STATIC run_scenario.cpp)
   target_include_directories(aug_scenario_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(aug_scenario_run PUBLIC aug::aug aug::cvode PRIVATE aug_project_options)
+  target_link_libraries(aug_scenario_run PUBLIC aug::aug aug::cvode aug_scenario_reader
+                                         PRIVATE aug_project_options)
   add_executable(aug_sim aug_sim.cpp)
   target_link_libraries(aug_sim PRIVATE aug_scenario_run CLI11::CLI11 tomlplusplus::tomlplusplus
                                         Threads::Threads aug_project_options)

@@ -111,7 +111,7 @@ endforeach()
 # compiles every library header and every reader header (scripts/test.sh runs it first).
 get_property(aug_sanitizer_targets GLOBAL PROPERTY aug_sanitizer_targets)
 set(aug_sanitizer_sources "")
-foreach(t ${aug_sanitizer_targets} ${AUG_SANITIZER_PROGRAMS} aug_scenario_run)
+foreach(t ${aug_sanitizer_targets} ${AUG_SANITIZER_PROGRAMS} aug_scenario_run aug_scenario_reader)
   if(TARGET ${t})
     get_target_property(srcs ${t} SOURCES)
     get_target_property(dir ${t} SOURCE_DIR)

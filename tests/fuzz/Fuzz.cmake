@@ -29,17 +29,19 @@ else()
   endif()
 endif()
 
-# (harness, test name, seed corpus globs, max input length, extra defines)
+# (harness, test name, seed corpus globs, max input length, extra defines, the reader's source)
 set(fuzz_harnesses fuzz_scenario fuzz_cli)
 set(fuzz_scenario_test scenario_reader)
 set(fuzz_scenario_seeds "${PROJECT_SOURCE_DIR}/data/scenarios/*.toml"
                         "${PROJECT_SOURCE_DIR}/tests/apps/scenario_fixtures/*.toml")
 set(fuzz_scenario_max_len 65536)
 set(fuzz_scenario_defines "")
+set(fuzz_scenario_sources "${PROJECT_SOURCE_DIR}/apps/scenario_file.cpp")
 set(fuzz_cli_test cli_parser)
 set(fuzz_cli_seeds "${PROJECT_SOURCE_DIR}/tests/fuzz/cli_seeds/*")
 set(fuzz_cli_max_len 4096)
 set(fuzz_cli_defines "-DAUG_FUZZ_SCENARIO=\"${PROJECT_SOURCE_DIR}/data/scenarios/nominal.toml\"")
+set(fuzz_cli_sources "${PROJECT_SOURCE_DIR}/apps/scenario_file.cpp")
 
 if(fuzz_missing)
   message(STATUS "aug: fuzz tests skipped: ${fuzz_missing}")
@@ -51,6 +53,10 @@ if(fuzz_missing)
   return()
 endif()
 
+# With two sources the depfile is the harness's (the last compiled), so the reader's own headers
+# are listed.
+file(GLOB fuzz_reader_headers ${PROJECT_SOURCE_DIR}/apps/scenario/*.hpp
+     ${PROJECT_SOURCE_DIR}/apps/scenario_*.hpp ${PROJECT_SOURCE_DIR}/apps/toml_section.hpp)
 set(fuzz_exes "")
 foreach(h ${fuzz_harnesses})
   set(exe ${fuzz_dir}/${h})
@@ -59,9 +65,10 @@ foreach(h ${fuzz_harnesses})
     COMMAND ${AUG_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined
             -fno-sanitize-recover=undefined -DTOML_HEADER_ONLY=1 ${${h}_defines}
             -I${PROJECT_SOURCE_DIR}/include -isystem ${EIGEN3_INCLUDE_DIR}
-            ${PROJECT_SOURCE_DIR}/tests/fuzz/${h}.cpp -o ${exe} -MD -MT ${exe} -MF ${exe}.d
+            -I${PROJECT_SOURCE_DIR}/apps ${${h}_sources} ${PROJECT_SOURCE_DIR}/tests/fuzz/${h}.cpp
+            -o ${exe} -MD -MT ${exe} -MF ${exe}.d
     DEPFILE ${exe}.d
-    DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/${h}.cpp
+    DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/${h}.cpp ${${h}_sources} ${fuzz_reader_headers}
     COMMENT "Building the libFuzzer harness ${h} (clang++, ASan + UBSan)"
     VERBATIM)
   list(APPEND fuzz_exes ${exe})
