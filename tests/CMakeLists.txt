@@ -14,13 +14,21 @@ if(AUG_SANITIZE)
   set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O1;-fno-sanitize=all")
 endif()
 
-# One precompiled header (Catch2 and Eigen, ~2.7 s of parsing per file) built once per build and
-# reused by every test executable: compile options must match, hence the same link interface.
-# A source that configures Eigen or Catch2 with a #define (EIGEN_RUNTIME_NO_MALLOC in the no-alloc
-# tests) must see those headers after its #define, so it is compiled without the header.
+# One precompiled header built once per build and reused by every test executable: compile
+# options must match, hence the same link interface. Catch2, Eigen and the library headers most
+# tests include, with the templates those headers instantiate (clang's
+# -fpch-instantiate-templates, which CMake passes): 3-4 s less per test file (2026-12-24, clang++
+# 14, Release: test_mission 4.2 -> 1.5 s, test_cascade_compensation 21.3 -> 16.8 s). The headers
+# in it are system headers to the tests, so their warnings are the apps' and the firmware's to
+# report. A source that configures Eigen or Catch2 with a #define (EIGEN_RUNTIME_NO_MALLOC in the
+# no-alloc tests) must see those headers after its #define, so it is compiled without the header.
 add_library(aug_test_pch OBJECT pch.cpp)
 target_link_libraries(aug_test_pch PRIVATE aug::aug Catch2::Catch2 aug_project_options)
-target_precompile_headers(aug_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+target_precompile_headers(
+  aug_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense> <aug/control/cascade_controller.hpp>
+  <aug/control/single_loop_controller.hpp> <aug/estimation/glider_ekf.hpp> <aug/model/glider.hpp>
+  <aug/model/trim.hpp> <aug/scenario/run_outcome.hpp> <aug/scenario/scenario.hpp>
+  <aug/sim/closed_loop.hpp>)
 
 # The sanitizer suite: what scripts/test.sh builds and runs a second time under ASan+UBSan (target
 # aug_sanitizer_suite, ctest label `sanitize`). It compiles every library header and the scenario
