@@ -20,15 +20,7 @@ function(run_sim out_var)
   set(${out_var} "${out}" PARENT_SCOPE)
 endfunction()
 
-function(expect_files dir)
-  file(GLOB found RELATIVE ${dir} ${dir}/* ${dir}/.*)
-  list(SORT found)
-  set(want ${ARGN})
-  list(SORT want)
-  if(NOT "${found}" STREQUAL "${want}")
-    fail("${dir} holds [${found}], expected [${want}]")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/ExpectFiles.cmake)
 
 # The pendulum alone: 10 s at 1 ms, one row per 0.1 s (101 rows and the header).
 file(REMOVE_RECURSE ${WORK})

@@ -21,16 +21,7 @@ function(run_sim rc_expected out_var err_var)
   set(${err_var} "${err}" PARENT_SCOPE)
 endfunction()
 
-# expect_files(<dir> <names...>): exactly these files (hidden ones and *.partial included).
-function(expect_files dir)
-  file(GLOB found RELATIVE ${dir} ${dir}/* ${dir}/.*)
-  list(SORT found)
-  set(want ${ARGN})
-  list(SORT want)
-  if(NOT "${found}" STREQUAL "${want}")
-    fail("${dir} holds [${found}], expected [${want}]")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/ExpectFiles.cmake)
 
 # expect_trace(<file> [<lines>]): the header, a full first row, and at least 100 lines (or exactly
 # <lines>: the default recording of 10 Hz).
